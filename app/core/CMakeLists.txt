@@ -1,0 +1,8 @@
+# teleop_core: math, clock, block interfaces, parameter tables, signal types and lock-free rings.
+# Depends on Eigen only: no Qt, no Simbody (checked by tests/layering).
+add_library(teleop_core STATIC
+  src/param.cpp
+  src/names.cpp
+)
+target_include_directories(teleop_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(teleop_core PUBLIC Eigen3::Eigen)

@@ -1,0 +1,136 @@
+#pragma once
+/// \file Run-time interfaces of the four pluggable block kinds. Each tick the loop calls, in
+/// order: Device::read -> (mapping, filters) -> Controller::step -> Remote::step ->
+/// Feedback::step -> Device::write. Every step()/read()/write() is noexcept and must not
+/// allocate, lock, log or throw; configuration (which may) happens in the factories.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "teleop/core/param.h"
+#include "teleop/core/types.h"
+
+namespace teleop {
+
+/// What every factory gets besides its parameter values.
+struct BlockContext {
+  int rate_hz = 1000;         ///< control rate; dt = 1 / rate_hz
+  std::uint64_t seed = 1;     ///< per-run seed; blocks derive their own streams from it
+  std::string scenario_dir;   ///< directory of the scenario file (paths are already resolved)
+  double duration_s = 0.0;    ///< planned run duration
+};
+
+// ------------------------------------------------------------------------------------------------
+/// One sample from a haptic/input device, in the device base frame H_b.
+struct DeviceSample {
+  Pose stylus;           ///< stylus pose T_He^Hb
+  bool engaged = false;  ///< teleoperation clutch: true while the operator drives the robot
+  bool valid = false;    ///< false when the device had no fresh, finite sample this tick
+};
+
+/// An input device (real, replayed or simulated operator).
+class Device {
+ public:
+  virtual ~Device() = default;
+  /// Reads the sample for tick `tick` (time t = tick * dt).
+  virtual void read(std::int64_t tick, DeviceSample& out) noexcept = 0;
+  /// Renders `force` (device base frame, N) on the stylus; called once per tick after read().
+  virtual void write(const Vec3& force) noexcept = 0;
+  /// Peak force the device can render (N); the feedback clamps to min(this, its own limit).
+  virtual double force_limit() const noexcept { return 1e9; }
+};
+
+// ------------------------------------------------------------------------------------------------
+/// Inputs of the robot-side interaction controller.
+struct ControllerInputs {
+  Vec3 p_h = Vec3::Zero();       ///< filtered desired position, robot base frame R_b
+  Quat q_h = Quat::Identity();   ///< filtered desired orientation, R_b
+  Wrench sensor;                 ///< raw F/T reading in the sensor (= end-effector) frame R_e
+  Quat q_e = Quat::Identity();   ///< measured end-effector orientation in R_b
+};
+
+/// Outputs of the interaction controller.
+struct ControllerOutputs {
+  Vec3 p_d = Vec3::Zero();           ///< reference after saturation, R_b
+  Vec3 p_c = Vec3::Zero();           ///< commanded compliant position, R_b
+  Quat q_c = Quat::Identity();       ///< commanded orientation, R_b
+  Vec3 error_ee = Vec3::Zero();      ///< admittance error p~ = p_d - p_c, R_e
+  Vec3 error_rate_ee = Vec3::Zero(); ///< d/dt of error_ee, R_e
+  Vec3 force_ee = Vec3::Zero();      ///< gravity-compensated measured contact force, R_e
+  Vec3 force_base = Vec3::Zero();    ///< the same force in R_b
+  AxisFlags saturated{};             ///< per-axis saturation flag (R_b axes)
+  int activations = 0;               ///< saturation activations that started this tick
+};
+
+/// The robot-side interaction controller (admittance + reference saturation in the paper).
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Re-initialises the state so that p_c = p_d = p, q_c = q (called when teleoperation engages).
+  virtual void reset(const Pose& current) noexcept = 0;
+  virtual void step(const ControllerInputs& in, ControllerOutputs& out) noexcept = 0;
+};
+
+// ------------------------------------------------------------------------------------------------
+/// Inputs of a force-feedback strategy.
+struct FeedbackInputs {
+  Vec3 force_ee = Vec3::Zero();       ///< measured contact force (reaction on the tool), R_e
+  Quat q_e = Quat::Identity();        ///< end-effector orientation in R_b (R_Re^Rb)
+  Vec3 p_h = Vec3::Zero();            ///< unsaturated desired position, R_b
+  Vec3 p_c = Vec3::Zero();            ///< commanded compliant position, R_b
+  Vec3 error_rate_ee = Vec3::Zero();  ///< admittance error rate, R_e
+  Mat3 R_rb_to_hb = Mat3::Identity(); ///< R_Rb^Hb (transpose of the mapping rotation)
+  double device_force_limit = 1e9;    ///< the device's own peak force (N)
+};
+
+/// Output of a force-feedback strategy.
+struct FeedbackOutputs {
+  Vec3 force_device = Vec3::Zero();  ///< force to render on the stylus, device frame H_b
+  bool clamped = false;              ///< true when the force limit scaled the output down
+};
+
+/// A force-feedback strategy (measured cosh mapping, virtual spring-damper, none, ...).
+class Feedback {
+ public:
+  virtual ~Feedback() = default;
+  virtual void reset() noexcept {}
+  virtual void step(const FeedbackInputs& in, FeedbackOutputs& out) noexcept = 0;
+};
+
+// ------------------------------------------------------------------------------------------------
+/// Bits of RemoteState::events.
+enum RemoteEvent : std::uint32_t {
+  kEventNone = 0,
+  kEventWorkspaceLimit = 1u << 0,  ///< IK clamped the command (outside workspace / singular)
+  kEventProtectiveStop = 1u << 1,  ///< the remote stopped itself on a force limit
+  kEventChalkBroken = 1u << 2,     ///< tool broke (tip force above its break limit)
+  kEventNonFinite = 1u << 3,       ///< a non-finite command was rejected
+};
+
+/// Command sent to the remote robot.
+struct RemoteCommand {
+  Pose pose;          ///< commanded end-effector pose, R_b
+  bool hold = false;  ///< protective hold: keep the current pose, ignore `pose`
+};
+
+/// What the remote robot reports after a step.
+struct RemoteState {
+  Pose ee;                        ///< measured end-effector (tool tip) pose, R_b
+  Wrench sensor;                  ///< raw wrist F/T reading in the sensor (= end-effector) frame
+  Vec3 contact_force_base = Vec3::Zero();  ///< ground-truth contact force on the tool, R_b
+  Vec3 tip_position = Vec3::Zero();        ///< tool tip position, R_b
+  double normal_force = 0.0;      ///< ground-truth normal force magnitude at the tip (N)
+  bool in_contact = false;        ///< ground-truth contact flag
+  std::uint32_t events = kEventNone;  ///< RemoteEvent bits raised this tick
+};
+
+/// The robot side: a plant that takes the commanded pose and returns measurements.
+class Remote {
+ public:
+  virtual ~Remote() = default;
+  /// State before the first step (used to capture the mapping's start offsets).
+  virtual void initial_state(RemoteState& out) const noexcept = 0;
+  virtual void step(const RemoteCommand& cmd, RemoteState& out) noexcept = 0;
+};
+
+}  // namespace teleop

@@ -1,0 +1,1 @@
+# app/engine (in progress)

@@ -1,0 +1,1 @@
+# app/headless (in progress)

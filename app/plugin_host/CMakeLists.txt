@@ -1,0 +1,1 @@
+# app/plugin_host (in progress)

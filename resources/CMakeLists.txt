@@ -1,0 +1,1 @@
+# resources: scenarios, robots, models
