@@ -15,6 +15,8 @@ endif()
 
 option(TELEOP_BUILD_TESTS "Build unit and integration tests" ON)
 option(TELEOP_BUILD_BENCHMARKS "Build Google Benchmark targets" ON)
+option(TELEOP_BUILD_SIM "Build the Simbody remote scene (sim/ and remote_simbody_arm)" ON)
+set(TELEOP_SKIP_PLUGINS "" CACHE STRING "Plugin folders not to build (developer convenience)")
 
 include(GNUInstallDirs)
 # The build tree mirrors the install tree, so the executable finds plugins and resources
@@ -36,8 +38,12 @@ add_subdirectory(app/core)
 add_subdirectory(plugins/sdk)
 add_subdirectory(app/engine)
 add_subdirectory(app/plugin_host)
+if(TELEOP_BUILD_SIM)
+  add_subdirectory(sim)
+else()
+  list(APPEND TELEOP_SKIP_PLUGINS remote_simbody_arm)
+endif()
 add_subdirectory(plugins)
-add_subdirectory(sim)
 add_subdirectory(app/headless)
 add_subdirectory(resources)
 

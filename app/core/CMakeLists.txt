@@ -3,6 +3,11 @@
 add_library(teleop_core STATIC
   src/param.cpp
   src/names.cpp
+  src/clock.cpp
+  src/mapping.cpp
+  src/tremor_filter.cpp
+  src/orientation_filter.cpp
+  src/contact_classifier.cpp
 )
 target_include_directories(teleop_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(teleop_core PUBLIC Eigen3::Eigen)

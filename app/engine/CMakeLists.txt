@@ -1,1 +1,14 @@
-# app/engine (in progress)
+# teleop_engine: scenarios, sessions (the tick), metrics and run output. Qt-free: plugins reach it
+# through BlockRegistry, which the QtCore plugin host fills.
+add_library(teleop_engine STATIC
+  src/registry.cpp
+  src/scenario_loader.cpp
+  src/scenario_writer.cpp
+  src/session.cpp
+  src/metrics.cpp
+  src/run_writer.cpp
+  src/async_writer.cpp
+)
+target_include_directories(teleop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+find_package(Threads REQUIRED)
+target_link_libraries(teleop_engine PUBLIC teleop_core Threads::Threads PRIVATE yaml-cpp)

@@ -18,6 +18,8 @@ struct BlockContext {
   std::uint64_t seed = 1;     ///< per-run seed; blocks derive their own streams from it
   std::string scenario_dir;   ///< directory of the scenario file (paths are already resolved)
   double duration_s = 0.0;    ///< planned run duration
+  std::string resource_dir;   ///< installed resources (share/teleop-console); relative default
+                              ///< paths of path parameters resolve against it
 };
 
 // ------------------------------------------------------------------------------------------------
@@ -119,6 +121,8 @@ struct RemoteState {
   Wrench sensor;                  ///< raw wrist F/T reading in the sensor (= end-effector) frame
   Vec3 contact_force_base = Vec3::Zero();  ///< ground-truth contact force on the tool, R_b
   Vec3 tip_position = Vec3::Zero();        ///< tool tip position, R_b
+  Vec3 tip_surface = Vec3::Zero();  ///< tip in the contact surface's frame: x, y in its plane,
+                                    ///< z along its outward normal (what the chalk trace records)
   double normal_force = 0.0;      ///< ground-truth normal force magnitude at the tip (N)
   bool in_contact = false;        ///< ground-truth contact flag
   std::uint32_t events = kEventNone;  ///< RemoteEvent bits raised this tick

@@ -1,0 +1,63 @@
+#pragma once
+/// \file Writes a run's output directory: log.csv (one row per tick), trace.csv (chalk trace),
+/// events.jsonl, metrics.json and scenario.resolved.yaml. Rows are formatted with
+/// std::to_chars (shortest round-trip text), so logs are exact and byte-identical across runs.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "teleop/engine/session.h"
+#include "teleop/engine/tick_record.h"
+
+namespace teleop {
+
+/// Buffered writer of a CSV file (flushes every 1 MiB and on close).
+class CsvFile {
+ public:
+  /// Opens `path` for writing and writes `header` + newline; throws std::runtime_error.
+  CsvFile(const std::string& path, const std::string& header);
+  ~CsvFile();
+  CsvFile(const CsvFile&) = delete;
+  CsvFile& operator=(const CsvFile&) = delete;
+  /// Appends one number followed by ',' (or '\n' when `last`).
+  void number(double x, bool last = false) noexcept;
+  void integer(long long x, bool last = false) noexcept;
+  /// Writes the buffer out and closes; throws std::runtime_error on a write error.
+  void close();
+
+ private:
+  void flush_if_full() noexcept;
+  std::string path_;
+  std::FILE* f_ = nullptr;
+  std::vector<char> buf_;
+  size_t used_ = 0;
+  bool failed_ = false;
+};
+
+/// Minimum normal force for a tick to count as written chalk (N).
+inline constexpr double kTraceForceThreshold = 0.2;
+
+/// Streams TickRecords into the output directory of one run.
+class RunWriter {
+ public:
+  /// Creates `out_dir` (and parents) and opens the files; throws std::runtime_error.
+  RunWriter(const std::string& out_dir, const Scenario& scenario);
+  /// Appends one tick.
+  void add(const TickRecord& r) noexcept;
+  /// Writes events.jsonl and metrics.json, closes the CSVs. Throws std::runtime_error.
+  void finish(const Session& session, double wall_seconds);
+  const std::string& out_dir() const { return dir_; }
+
+ private:
+  std::string dir_;
+  CsvFile log_;
+  CsvFile trace_;
+};
+
+/// Column names of log.csv, in order.
+const std::vector<std::string>& log_columns();
+
+/// The run's metrics.json text.
+std::string metrics_json(const Session& session, double wall_seconds);
+
+}  // namespace teleop

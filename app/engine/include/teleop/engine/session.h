@@ -1,0 +1,99 @@
+#pragma once
+/// \file A teleoperation session: the blocks of one scenario wired into the tick
+///   read device -> map -> filter -> control -> remote -> feedback -> write device
+/// with the safety checks, contact classification and metrics. tick() is noexcept and does not
+/// allocate; construction instantiates the blocks (and may throw ScenarioError).
+#include <array>
+#include <cstdint>
+#include <memory>
+
+#include "teleop/core/blocks.h"
+#include "teleop/core/clock.h"
+#include "teleop/core/contact_classifier.h"
+#include "teleop/core/mapping.h"
+#include "teleop/core/orientation_filter.h"
+#include "teleop/core/tremor_filter.h"
+#include "teleop/engine/metrics.h"
+#include "teleop/engine/registry.h"
+#include "teleop/engine/scenario.h"
+#include "teleop/engine/tick_record.h"
+
+namespace teleop {
+
+/// How a run ended.
+enum class Outcome { kRunning, kSuccess, kSafetyStop, kChalkBroken, kInterrupted };
+/// "running", "success", "safety_stop", "chalk_broken", "interrupted".
+const char* to_string(Outcome o) noexcept;
+
+/// One safety/session event (kept in a fixed-size buffer; the writer turns it into JSON).
+struct SessionEventRecord {
+  std::int64_t tick = 0;
+  std::uint32_t kind = 0;  ///< one RemoteEvent or SessionEvent bit
+  double value = 0.0;      ///< e.g. the force that tripped a limit
+};
+
+/// The blocks of one run and their wiring.
+class Session {
+ public:
+  /// Instantiates every block of `scenario` from `registry`. Throws ScenarioError naming the
+  /// section when a factory rejects its parameters.
+  Session(const Scenario& scenario, const BlockRegistry& registry,
+          const std::string& resource_dir = "");
+  ~Session();
+  Session(const Session&) = delete;
+  Session& operator=(const Session&) = delete;
+
+  /// Runs one tick and fills `out`. Does nothing once finished().
+  void tick(TickRecord& out) noexcept;
+  /// True when the duration is reached or the run stopped itself.
+  bool finished() const noexcept { return outcome_ != Outcome::kRunning || next_tick_ >= total_ticks_; }
+  /// Outcome so far (kSuccess once the duration is reached without a stop).
+  Outcome outcome() const noexcept;
+  /// Ends the run early (user interrupt); the outcome becomes kInterrupted.
+  void interrupt() noexcept {
+    if (outcome_ == Outcome::kRunning && next_tick_ < total_ticks_) outcome_ = Outcome::kInterrupted;
+  }
+  std::int64_t ticks_done() const noexcept { return next_tick_; }
+  std::int64_t total_ticks() const noexcept { return total_ticks_; }
+  const MetricsAccumulator& metrics() const noexcept { return metrics_; }
+  const Scenario& scenario() const noexcept { return scenario_; }
+
+  /// Events so far (at most kMaxEvents; `events_dropped()` counts the rest).
+  static constexpr int kMaxEvents = 4096;
+  int event_count() const noexcept { return event_count_; }
+  const SessionEventRecord& event(int i) const noexcept { return events_[static_cast<size_t>(i)]; }
+  std::int64_t events_dropped() const noexcept { return events_dropped_; }
+
+ private:
+  void record_event(std::uint32_t kind, double value) noexcept;
+
+  Scenario scenario_;
+  TickClock clock_;
+  std::unique_ptr<Device> device_;
+  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<Feedback> feedback_;
+  std::unique_ptr<Remote> remote_;
+  StylusMapping::Params mapping_p_;
+  StylusMapping::State mapping_s_;
+  TremorFilter::Params filter_p_;
+  TremorFilter::State pos_filter_s_;
+  OrientationFilter::State rot_filter_s_;
+  ContactClassifier::Params contact_p_;
+  ContactClassifier::State contact_s_;
+  double force_limit_ = 150.0;
+  MetricsAccumulator metrics_;
+
+  DeviceSample last_sample_;
+  RemoteState remote_state_;
+  ControllerOutputs ctrl_out_;
+  Vec3 last_force_cmd_ = Vec3::Zero();
+  Outcome outcome_ = Outcome::kRunning;
+  std::int64_t next_tick_ = 0;
+  std::int64_t total_ticks_ = 0;
+  std::array<SessionEventRecord, kMaxEvents> events_{};
+  int event_count_ = 0;
+  std::int64_t events_dropped_ = 0;
+  std::uint32_t latched_remote_events_ = 0;
+};
+
+}  // namespace teleop

@@ -1,0 +1,40 @@
+#pragma once
+/// \file The per-tick record: one log row and one GUI snapshot. Plain data (trivially copyable)
+/// so it can travel through an SpscRing.
+#include <array>
+#include <cstdint>
+
+namespace teleop {
+
+/// A 3-vector as plain data.
+using V3 = std::array<double, 3>;
+
+/// Everything the loop publishes about one tick.
+struct TickRecord {
+  std::int64_t tick = 0;
+  double t = 0.0;        ///< s
+  V3 stylus{};           ///< stylus position, device frame H_b
+  V3 p_h{};              ///< filtered desired position, R_b
+  V3 p_d{};              ///< reference after saturation, R_b
+  V3 p_c{};              ///< commanded compliant position, R_b
+  V3 p_ee{};             ///< measured end-effector position, R_b
+  V3 f_e{};              ///< measured contact force (gravity-compensated), R_b
+  V3 f_ee{};             ///< the same force in the end-effector frame R_e
+  V3 f_h{};              ///< force rendered on the device, H_b
+  V3 tip_surface{};      ///< tool tip in the contact surface frame
+  double normal_force = 0.0;  ///< ground-truth normal force at the tip (N)
+  std::array<std::uint8_t, 3> sat{};  ///< per-axis saturation flags
+  std::uint8_t contact_state = 0;     ///< ContactState
+  std::uint8_t engaged = 0;
+  std::uint32_t events = 0;           ///< RemoteEvent bits and session events
+};
+
+/// Session-level bits of TickRecord::events (above the RemoteEvent bits).
+enum SessionEvent : std::uint32_t {
+  kEventSafetyStop = 1u << 16,      ///< sensed force above safety.force_limit
+  kEventEngaged = 1u << 17,         ///< teleoperation engaged this tick
+  kEventSaturationOn = 1u << 18,    ///< a saturation activation started this tick
+  kEventInvalidSample = 1u << 19,   ///< the device had no valid sample (held the last one)
+};
+
+}  // namespace teleop

@@ -1,0 +1,205 @@
+#include "teleop/engine/run_writer.h"
+
+#include <charconv>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+
+namespace fs = std::filesystem;
+
+namespace teleop {
+
+namespace {
+constexpr size_t kBufferBytes = 1 << 20;
+
+std::string join(const std::vector<std::string>& cols) {
+  std::string s;
+  for (const auto& c : cols) s += (s.empty() ? "" : ",") + c;
+  return s;
+}
+
+void write_text(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(path.string() + ": cannot write");
+}
+
+std::string json_string(const std::string& s) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += c;
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      o += buf;
+    } else {
+      o += c;
+    }
+  }
+  return o + "\"";
+}
+
+const char* event_name(std::uint32_t kind) {
+  switch (kind) {
+    case kEventWorkspaceLimit: return "workspace_limit";
+    case kEventProtectiveStop: return "protective_stop";
+    case kEventChalkBroken: return "chalk_broken";
+    case kEventNonFinite: return "non_finite_command";
+    case kEventSafetyStop: return "safety_stop";
+    case kEventEngaged: return "engaged";
+    case kEventSaturationOn: return "saturation_on";
+    case kEventInvalidSample: return "invalid_device_sample";
+    default: return "event";
+  }
+}
+
+const char* event_action(std::uint32_t kind) {
+  switch (kind) {
+    case kEventSafetyStop: return "protective hold, run ended";
+    case kEventChalkBroken: return "run ended";
+    case kEventWorkspaceLimit: return "command clamped";
+    case kEventSaturationOn: return "reference saturated";
+    default: return "none";
+  }
+}
+}  // namespace
+
+const std::vector<std::string>& log_columns() {
+  static const std::vector<std::string> cols = {
+      "t",      "stylus_x", "stylus_y", "stylus_z", "p_h_x", "p_h_y", "p_h_z",  "p_d_x",
+      "p_d_y",  "p_d_z",    "p_c_x",    "p_c_y",    "p_c_z", "p_ee_x", "p_ee_y", "p_ee_z",
+      "f_e_x",  "f_e_y",    "f_e_z",    "f_ee_x",   "f_ee_y", "f_ee_z", "f_h_x", "f_h_y",
+      "f_h_z",  "sat_x",    "sat_y",    "sat_z",    "contact_state", "engaged", "events"};
+  return cols;
+}
+
+CsvFile::CsvFile(const std::string& path, const std::string& header)
+    : path_(path), buf_(kBufferBytes + 256) {
+  f_ = std::fopen(path.c_str(), "wb");
+  if (!f_) throw std::runtime_error(path + ": cannot open for writing: " + std::strerror(errno));
+  std::setvbuf(f_, nullptr, _IONBF, 0);  // we buffer ourselves; avoid a second copy
+  std::memcpy(buf_.data(), header.data(), header.size());
+  used_ = header.size();
+  buf_[used_++] = '\n';
+}
+
+CsvFile::~CsvFile() {
+  try {
+    close();
+  } catch (...) {  // destructor: the error was already reported by an explicit close()
+  }
+}
+
+void CsvFile::flush_if_full() noexcept {
+  if (used_ < kBufferBytes) return;
+  if (std::fwrite(buf_.data(), 1, used_, f_) != used_) failed_ = true;
+  used_ = 0;
+}
+
+void CsvFile::number(double x, bool last) noexcept {
+  if (x == 0.0) x = 0.0;  // print -0 as 0
+  auto [ptr, ec] = std::to_chars(buf_.data() + used_, buf_.data() + buf_.size() - 1, x);
+  used_ = ec == std::errc() ? static_cast<size_t>(ptr - buf_.data()) : used_;
+  buf_[used_++] = last ? '\n' : ',';
+  flush_if_full();
+}
+
+void CsvFile::integer(long long x, bool last) noexcept {
+  auto [ptr, ec] = std::to_chars(buf_.data() + used_, buf_.data() + buf_.size() - 1, x);
+  used_ = ec == std::errc() ? static_cast<size_t>(ptr - buf_.data()) : used_;
+  buf_[used_++] = last ? '\n' : ',';
+  flush_if_full();
+}
+
+void CsvFile::close() {
+  if (!f_) return;
+  if (used_ && std::fwrite(buf_.data(), 1, used_, f_) != used_) failed_ = true;
+  used_ = 0;
+  if (std::fclose(f_) != 0) failed_ = true;
+  f_ = nullptr;
+  if (failed_) throw std::runtime_error(path_ + ": write failed (disk full?)");
+}
+
+RunWriter::RunWriter(const std::string& out_dir, const Scenario& scenario)
+    : dir_([&] {
+        std::error_code ec;
+        fs::create_directories(out_dir, ec);
+        if (ec) throw std::runtime_error(out_dir + ": cannot create output directory: " + ec.message());
+        return out_dir;
+      }()),
+      log_((fs::path(dir_) / "log.csv").string(), join(log_columns())),
+      trace_((fs::path(dir_) / "trace.csv").string(), "t,x,y,normal_force_N") {
+  write_text(fs::path(dir_) / "scenario.resolved.yaml", to_yaml(scenario));
+}
+
+void RunWriter::add(const TickRecord& r) noexcept {
+  log_.number(r.t);
+  for (const V3* v : {&r.stylus, &r.p_h, &r.p_d, &r.p_c, &r.p_ee, &r.f_e, &r.f_ee, &r.f_h})
+    for (double x : *v) log_.number(x);
+  for (auto s : r.sat) log_.integer(s);
+  log_.integer(r.contact_state);
+  log_.integer(r.engaged);
+  log_.integer(r.events, true);
+  if (r.normal_force > kTraceForceThreshold) {
+    trace_.number(r.t);
+    trace_.number(r.tip_surface[0]);
+    trace_.number(r.tip_surface[1]);
+    trace_.number(r.normal_force, true);
+  }
+}
+
+std::string metrics_json(const Session& session, double wall_seconds) {
+  const MetricsSummary m = session.metrics().summary();
+  const double sim = static_cast<double>(session.ticks_done()) / session.scenario().rate_hz;
+  std::string s = "{\n";
+  auto field = [&s](const char* k, const std::string& v, bool last = false) {
+    s += "  \"" + std::string(k) + "\": " + v + (last ? "\n" : ",\n");
+  };
+  auto num = [](double x) { return std::isfinite(x) ? format_double(x) : std::string("null"); };
+  field("scenario", json_string(session.scenario().name));
+  field("outcome", json_string(to_string(session.outcome())));
+  field("seed", std::to_string(session.scenario().seed));
+  field("sim_seconds", num(sim));
+  field("wall_seconds", num(wall_seconds));
+  field("real_time_factor", num(wall_seconds > 0 ? sim / wall_seconds : 0.0));
+  field("ticks", std::to_string(session.ticks_done()));
+  field("contact_samples", std::to_string(m.contact_samples));
+  field("mean_force_N", num(m.mean_force_N));
+  field("peak_force_N", num(m.peak_force_N));
+  field("md_N", num(m.md_N));
+  field("delta_fmax_N", num(m.delta_fmax_N));
+  field("human_mean_N", num(session.metrics().config().human_mean_N));
+  field("human_peak_N", num(session.metrics().config().human_peak_N));
+  field("max_force_norm_N", num(m.max_force_norm_N));
+  field("max_rendered_force_N", num(m.max_rendered_N));
+  field("mean_rendered_force_in_contact_N", num(m.mean_rendered_contact_N));
+  field("saturation_activations", std::to_string(m.saturation_activations));
+  field("events", std::to_string(session.event_count() + session.events_dropped()), true);
+  return s + "}\n";
+}
+
+void RunWriter::finish(const Session& session, double wall_seconds) {
+  log_.close();
+  trace_.close();
+  std::string events;
+  const double dt = 1.0 / session.scenario().rate_hz;
+  for (int i = 0; i < session.event_count(); ++i) {
+    const SessionEventRecord& e = session.event(i);
+    events += "{\"t\": " + format_double(static_cast<double>(e.tick) * dt) + ", \"tick\": " +
+              std::to_string(e.tick) + ", \"kind\": " + json_string(event_name(e.kind)) +
+              ", \"value\": " + format_double(e.value) + ", \"action\": " +
+              json_string(event_action(e.kind)) + "}\n";
+  }
+  if (session.events_dropped() > 0) {
+    events += "{\"kind\": \"events_dropped\", \"value\": " +
+              std::to_string(session.events_dropped()) + "}\n";
+  }
+  write_text(fs::path(dir_) / "events.jsonl", events);
+  write_text(fs::path(dir_) / "metrics.json", metrics_json(session, wall_seconds));
+}
+
+}  // namespace teleop

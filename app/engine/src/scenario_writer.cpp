@@ -1,0 +1,90 @@
+// Writes the fully resolved scenario (every parameter, defaults included) as YAML.
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <sstream>
+
+#include "teleop/engine/scenario.h"
+
+namespace teleop {
+
+std::string format_double(double x) {
+  char buf[32];
+  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);
+  return ec == std::errc() ? std::string(buf, ptr) : std::string("nan");
+}
+
+namespace {
+
+YAML::Node value_node(const ParamValue& v) {
+  switch (v.type) {
+    case ParamType::kString:
+    case ParamType::kPath: return YAML::Node(v.text);
+    case ParamType::kBool: return YAML::Node(v.numbers.at(0) != 0.0);
+    case ParamType::kInt:
+    case ParamType::kScalar: return YAML::Node(format_double(v.numbers.at(0)));
+    case ParamType::kVec3: {
+      YAML::Node seq(YAML::NodeType::Sequence);
+      for (double x : v.numbers) seq.push_back(format_double(x));
+      seq.SetStyle(YAML::EmitterStyle::Flow);
+      return seq;
+    }
+    case ParamType::kMat3: {
+      YAML::Node rows(YAML::NodeType::Sequence);
+      for (int r = 0; r < 3; ++r) {
+        YAML::Node row(YAML::NodeType::Sequence);
+        for (int c = 0; c < 3; ++c) row.push_back(format_double(v.numbers.at(static_cast<size_t>(3 * r + c))));
+        row.SetStyle(YAML::EmitterStyle::Flow);
+        rows.push_back(row);
+      }
+      rows.SetStyle(YAML::EmitterStyle::Flow);
+      return rows;
+    }
+  }
+  return {};
+}
+
+YAML::Node section_node(const ParamValues& values, const std::string& plugin = "") {
+  YAML::Node root(YAML::NodeType::Map);
+  if (!plugin.empty()) root["plugin"] = plugin;
+  for (const auto& [name, v] : values.all()) {
+    YAML::Node cur = root;
+    size_t start = 0;
+    for (size_t dot = name.find('.'); dot != std::string::npos; dot = name.find('.', start)) {
+      const std::string part = name.substr(start, dot - start);
+      if (!cur[part]) cur[part] = YAML::Node(YAML::NodeType::Map);
+      YAML::Node next = cur[part];
+      cur.reset(next);
+      start = dot + 1;
+    }
+    cur[name.substr(start)] = value_node(v);
+  }
+  return root;
+}
+
+}  // namespace
+
+std::string to_yaml(const Scenario& s) {
+  YAML::Emitter out;
+  out << YAML::Comment("Resolved scenario: every parameter of the run, defaults included.");
+  out << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << s.name;
+  out << YAML::Key << "description" << YAML::Value << s.description;
+  out << YAML::Key << "duration" << YAML::Value << format_double(s.duration);
+  out << YAML::Key << "rate_hz" << YAML::Value << s.rate_hz;
+  out << YAML::Key << "seed" << YAML::Value << s.seed;
+  out << YAML::Key << "device" << YAML::Value << section_node(s.device.values, s.device.plugin);
+  out << YAML::Key << "mapping" << YAML::Value << section_node(s.mapping);
+  out << YAML::Key << "filter" << YAML::Value << section_node(s.filter);
+  out << YAML::Key << "controller" << YAML::Value
+      << section_node(s.controller.values, s.controller.plugin);
+  out << YAML::Key << "feedback" << YAML::Value << section_node(s.feedback.values, s.feedback.plugin);
+  out << YAML::Key << "remote" << YAML::Value << section_node(s.remote.values, s.remote.plugin);
+  out << YAML::Key << "contact" << YAML::Value << section_node(s.contact);
+  out << YAML::Key << "safety" << YAML::Value << section_node(s.safety);
+  out << YAML::Key << "metrics" << YAML::Value << section_node(s.metrics);
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+}  // namespace teleop

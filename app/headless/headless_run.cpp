@@ -1,0 +1,142 @@
+#include "headless_run.h"
+
+#include <QDir>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileInfo>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+
+#include "teleop/core/clock.h"
+#include "teleop/engine/async_writer.h"
+#include "teleop/engine/run_writer.h"
+#include "teleop/engine/scenario.h"
+#include "teleop/engine/session.h"
+#include "teleop/host/plugin_host.h"
+
+namespace teleop::app {
+
+namespace {
+
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_signal(int) { g_interrupted.store(true); }
+
+void print_err(const QString& s) { std::fprintf(stderr, "teleop-console: %s\n", qPrintable(s)); }
+
+// Copies the embedded default scenario and its data into `dir` and returns the YAML path, so
+// the output directory holds the exact inputs of the run.
+QString materialize_default(const QString& dir) {
+  QDir().mkpath(dir);
+  const QDir embedded(QStringLiteral(":/scenarios"));
+  for (const QString& name : embedded.entryList(QDir::Files)) {
+    const QString target = QDir(dir).filePath(name);
+    QFile::remove(target);
+    if (!QFile::copy(embedded.filePath(name), target)) {
+      throw std::runtime_error(("cannot write " + target).toStdString());
+    }
+    QFile::setPermissions(target, QFile::ReadOwner | QFile::WriteOwner | QFile::ReadGroup | QFile::ReadOther);
+  }
+  return QDir(dir).filePath(default_scenario_name() + ".yaml");
+}
+
+void load_plugins(host::PluginHost& host, BlockRegistry& registry, const QStringList& dirs,
+                  bool report) {
+  host.load_all(host::PluginHost::search_path(dirs), registry);
+  if (!report) return;
+  for (const auto& r : host.records()) {
+    if (!r.loaded) print_err(QStringLiteral("warning: plugin %1 skipped: %2").arg(r.path, r.error));
+  }
+}
+
+}  // namespace
+
+QString default_scenario_name() { return QStringLiteral("ideal-wall-demo"); }
+
+int list_plugins(const QStringList& plugin_dirs) {
+  host::PluginHost host;
+  BlockRegistry registry;
+  const QStringList path = host::PluginHost::search_path(plugin_dirs);
+  host.load_all(path, registry);
+  std::printf("search path:\n");
+  for (const QString& p : path) std::printf("  %s\n", qPrintable(p));
+  std::printf("%-24s %-9s %-11s %-8s %s\n", "id", "version", "kind", "status", "path");
+  for (const auto& r : host.records()) {
+    std::printf("%-24s %-9s %-11s %-8s %s\n", qPrintable(r.id.isEmpty() ? "?" : r.id),
+                qPrintable(r.version.isEmpty() ? "?" : r.version),
+                qPrintable(r.kind.isEmpty() ? "?" : r.kind), r.loaded ? "loaded" : "FAILED",
+                qPrintable(r.path));
+    if (!r.loaded) std::printf("%-24s reason: %s\n", "", qPrintable(r.error));
+  }
+  return 0;
+}
+
+int run_headless(const HeadlessOptions& opt) {
+  try {
+    host::PluginHost host;
+    BlockRegistry registry;
+    load_plugins(host, registry, opt.plugin_dirs, !opt.quiet);
+
+    std::vector<std::string> sets;
+    for (const QString& s : opt.sets) sets.push_back(s.toStdString());
+
+    QString out_dir = opt.out_dir;
+    QString scenario_path = opt.scenario;
+    if (scenario_path.isEmpty()) {
+      if (out_dir.isEmpty()) out_dir = QStringLiteral("results/") + default_scenario_name();
+      scenario_path = materialize_default(QDir(out_dir).filePath(QStringLiteral("inputs")));
+    }
+    const Scenario scenario = load_scenario(scenario_path.toStdString(), sets, registry);
+    if (out_dir.isEmpty()) {
+      out_dir = QStringLiteral("results/") + QFileInfo(scenario_path).completeBaseName();
+    }
+    Session session(scenario, registry, host::resource_dir().toStdString());
+    RunWriter writer(out_dir.toStdString(), scenario);
+
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    FreeRunPacer pacer;
+    QElapsedTimer timer;
+    timer.start();
+    TickRecord rec;
+    {
+      AsyncRunWriter async(writer);
+      while (!session.finished()) {
+        if (g_interrupted.load(std::memory_order_relaxed)) {
+          session.interrupt();
+          break;
+        }
+        pacer.wait_for_tick(session.ticks_done());
+        session.tick(rec);
+        async.push(rec);
+      }
+      async.close();
+    }
+    const double wall = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
+    writer.finish(session, wall);
+
+    const MetricsSummary m = session.metrics().summary();
+    if (!opt.quiet) {
+      const double sim = static_cast<double>(session.ticks_done()) / scenario.rate_hz;
+      std::printf("scenario   %s\noutcome    %s\nsimulated  %.3f s in %.3f s wall (%.0fx real time)\n"
+                  "force      mean %.2f N, peak %.2f N (board normal, in contact)\n"
+                  "paper      MD %.2f N, delta f_max %.2f N; %d saturation activation(s)\n"
+                  "results    %s\n",
+                  scenario.name.c_str(), to_string(session.outcome()), sim, wall,
+                  wall > 0 ? sim / wall : 0.0, m.mean_force_N, m.peak_force_N, m.md_N,
+                  m.delta_fmax_N, m.saturation_activations,
+                  qPrintable(QFileInfo(out_dir).absoluteFilePath()));
+    }
+    return session.outcome() == Outcome::kSuccess ? 0 : 1;
+  } catch (const ScenarioError& e) {
+    print_err(QStringLiteral("error: ") + QString::fromStdString(e.what()));
+  } catch (const ConfigError& e) {
+    print_err(QStringLiteral("error: ") + QString::fromStdString(e.what()));
+  } catch (const std::exception& e) {
+    print_err(QStringLiteral("error: ") + QString::fromStdString(e.what()));
+  }
+  return 2;
+}
+
+}  // namespace teleop::app

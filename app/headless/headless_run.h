@@ -1,0 +1,27 @@
+#pragma once
+/// \file Headless mode: run one scenario as fast as possible and write its output directory.
+#include <QString>
+#include <QStringList>
+
+namespace teleop::app {
+
+/// Options of a headless run (from the command line).
+struct HeadlessOptions {
+  QString scenario;          ///< scenario file; empty: the embedded default scenario
+  QString out_dir;           ///< output directory; empty: results/<scenario name>
+  QStringList sets;          ///< "key.path=value" overrides, in order
+  QStringList plugin_dirs;   ///< extra plugin folders (--plugin-path)
+  bool quiet = false;
+};
+
+/// Runs the scenario. Returns the process exit code: 0 success, 1 the task failed (safety stop,
+/// broken chalk, interrupted), 2 bad input (the error is printed on stderr).
+int run_headless(const HeadlessOptions& options);
+
+/// Prints every plugin found on the search path with its load status; returns 0.
+int list_plugins(const QStringList& plugin_dirs);
+
+/// Name of the embedded default scenario (":/scenarios/<name>.yaml").
+QString default_scenario_name();
+
+}  // namespace teleop::app

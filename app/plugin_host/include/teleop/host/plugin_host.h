@@ -1,0 +1,57 @@
+#pragma once
+/// \file Discovers and loads plugins (QtCore). Metadata is read and checked before a plugin is
+/// instantiated (like KDE's KPluginMetaData); every failure is recorded with its reason and
+/// the console carries on with the plugins that did load.
+#include <QString>
+#include <QStringList>
+#include <memory>
+#include <vector>
+
+#include "teleop/engine/registry.h"
+
+class QPluginLoader;
+
+namespace teleop::host {
+
+/// What happened to one plugin file.
+struct PluginRecord {
+  QString path;
+  QString id;       ///< from metadata ("" when unreadable)
+  QString kind;
+  QString version;
+  bool loaded = false;
+  QString error;    ///< why it was rejected (empty when loaded)
+};
+
+/// Plugin search and loading.
+class PluginHost {
+ public:
+  PluginHost();
+  ~PluginHost();
+  PluginHost(const PluginHost&) = delete;
+  PluginHost& operator=(const PluginHost&) = delete;
+
+  /// The search path: the build tree's plugin folder, the install folder relative to the
+  /// executable (bin/../lib/teleop-console/plugins), TELEOP_PLUGIN_PATH entries, then
+  /// `user_dirs`. Never the current directory (empty path entries are ignored). Duplicates
+  /// (same canonical folder) are listed once.
+  static QStringList search_path(const QStringList& user_dirs);
+
+  /// Loads every plugin file (*.so) in `dirs`, in order; a later plugin with the same kind and
+  /// id replaces an earlier one. Loaded plugins are registered in `registry`.
+  void load_all(const QStringList& dirs, BlockRegistry& registry);
+  /// Loads one file; returns its record (also kept in records()).
+  PluginRecord load_file(const QString& path, BlockRegistry& registry);
+
+  const std::vector<PluginRecord>& records() const { return records_; }
+
+ private:
+  std::vector<std::unique_ptr<QPluginLoader>> loaders_;  // keeps libraries loaded
+  std::vector<PluginRecord> records_;
+};
+
+/// The folder holding installed resources (scenarios, robots, models): bin/../share/teleop-console
+/// when it exists, otherwise the source tree's resources/ (running from a build tree).
+QString resource_dir();
+
+}  // namespace teleop::host

@@ -1,0 +1,133 @@
+#include "teleop/host/plugin_host.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <QJsonObject>
+#include <QPluginLoader>
+
+#include "teleop/sdk/metadata.h"
+#include "teleop/sdk/plugin.h"
+
+namespace teleop::host {
+
+PluginHost::PluginHost() = default;
+PluginHost::~PluginHost() = default;
+
+namespace {
+
+QString exe_dir() {
+  const QString dir = QCoreApplication::applicationDirPath();
+  return dir.isEmpty() ? QString() : dir;
+}
+
+template <typename Iface, typename Fn>
+BlockRegistry::Factory make_factory(Iface* plugin) {
+  return Fn([plugin](const ParamValues& v, const BlockContext& c) { return plugin->create(v, c); });
+}
+
+}  // namespace
+
+QStringList PluginHost::search_path(const QStringList& user_dirs) {
+  QStringList candidates;
+  candidates << QStringLiteral(TELEOP_BUILD_PLUGIN_DIR);
+  if (!exe_dir().isEmpty()) {
+    candidates << QDir(exe_dir()).filePath(QStringLiteral("../" TELEOP_PLUGIN_SUBDIR));
+  }
+  const QString env = qEnvironmentVariable("TELEOP_PLUGIN_PATH");
+  candidates << env.split(QLatin1Char(':'), Qt::SkipEmptyParts);
+  candidates << user_dirs;
+  QStringList out;
+  QStringList canonical;
+  for (const QString& c : candidates) {
+    if (c.trimmed().isEmpty()) continue;
+    const QString canon = QFileInfo(c).canonicalFilePath();
+    if (canon.isEmpty() || canonical.contains(canon)) continue;  // missing or already listed
+    canonical << canon;
+    out << canon;
+  }
+  return out;
+}
+
+void PluginHost::load_all(const QStringList& dirs, BlockRegistry& registry) {
+  for (const QString& d : dirs) {
+    const QFileInfoList files =
+        QDir(d).entryInfoList({QStringLiteral("*.so")}, QDir::Files | QDir::Readable, QDir::Name);
+    for (const QFileInfo& f : files) load_file(f.absoluteFilePath(), registry);
+  }
+}
+
+PluginRecord PluginHost::load_file(const QString& path, BlockRegistry& registry) {
+  PluginRecord rec;
+  rec.path = path;
+  auto loader = std::make_unique<QPluginLoader>(path);
+  auto reject = [&](const QString& why) {
+    rec.error = why;
+    records_.push_back(rec);
+    return rec;
+  };
+  const QJsonObject meta = loader->metaData();  // reads the file; does not run plugin code
+  if (meta.isEmpty()) return reject(QStringLiteral("not a Qt plugin (no plugin metadata found)"));
+  const QJsonObject md = meta.value(QStringLiteral("MetaData")).toObject();
+  if (md.isEmpty()) return reject(QStringLiteral("plugin has no Teleop Console metadata (MetaData)"));
+  BlockInfo info;
+  int api = -1;
+  try {
+    info = sdk::block_info_from_json(md, &api);
+  } catch (const ConfigError& e) {
+    return reject(QString::fromStdString(e.what()));
+  }
+  rec.id = QString::fromStdString(info.id);
+  rec.kind = QString::fromLatin1(to_string(info.kind));
+  rec.version = QString::fromStdString(info.version);
+  if (api != kBlockApiVersion) {
+    return reject(QStringLiteral("API version mismatch: plugin built for block API %1, this "
+                                 "console provides %2")
+                      .arg(api)
+                      .arg(kBlockApiVersion));
+  }
+  const QString iid = meta.value(QStringLiteral("IID")).toString();
+  if (iid != sdk::expected_iid(info.kind)) {
+    return reject(QStringLiteral("interface id '%1' does not match a %2 plugin of API %3 "
+                                 "(expected '%4')")
+                      .arg(iid, rec.kind)
+                      .arg(kBlockApiVersion)
+                      .arg(sdk::expected_iid(info.kind)));
+  }
+  QObject* obj = loader->instance();
+  if (!obj) return reject(QStringLiteral("cannot load: ") + loader->errorString());
+  BlockRegistry::Factory factory;
+  switch (info.kind) {
+    case BlockKind::kDevice:
+      if (auto* p = qobject_cast<sdk::DevicePlugin*>(obj)) factory = make_factory<sdk::DevicePlugin, DeviceFactoryFn>(p);
+      break;
+    case BlockKind::kController:
+      if (auto* p = qobject_cast<sdk::ControllerPlugin*>(obj)) factory = make_factory<sdk::ControllerPlugin, ControllerFactoryFn>(p);
+      break;
+    case BlockKind::kFeedback:
+      if (auto* p = qobject_cast<sdk::FeedbackPlugin*>(obj)) factory = make_factory<sdk::FeedbackPlugin, FeedbackFactoryFn>(p);
+      break;
+    case BlockKind::kRemote:
+      if (auto* p = qobject_cast<sdk::RemotePlugin*>(obj)) factory = make_factory<sdk::RemotePlugin, RemoteFactoryFn>(p);
+      break;
+  }
+  const bool ok = std::visit([](const auto& f) { return static_cast<bool>(f); }, factory);
+  if (!ok) {
+    loader->unload();
+    return reject(QStringLiteral("plugin object does not implement the %1 interface").arg(rec.kind));
+  }
+  registry.add(std::move(info), std::move(factory), path.toStdString());
+  rec.loaded = true;
+  loaders_.push_back(std::move(loader));
+  records_.push_back(rec);
+  return rec;
+}
+
+QString resource_dir() {
+  const QString installed =
+      QDir(exe_dir()).filePath(QStringLiteral("../" TELEOP_DATA_SUBDIR));
+  if (!exe_dir().isEmpty() && QFileInfo(installed).isDir()) return QFileInfo(installed).canonicalFilePath();
+  return QStringLiteral(TELEOP_SOURCE_RESOURCE_DIR);
+}
+
+}  // namespace teleop::host

@@ -1,0 +1,82 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "builtin_registry.h"
+#include "teleop/engine/async_writer.h"
+#include "teleop/engine/run_writer.h"
+
+namespace teleop {
+namespace {
+
+namespace fs = std::filesystem;
+const std::string kDemo = TELEOP_SOURCE_DIR "/resources/scenarios/ideal-wall-demo.yaml";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+fs::path run_to(const std::string& name, const std::vector<std::string>& sets) {
+  const BlockRegistry reg = test::builtin_registry();
+  const Scenario sc = load_scenario(kDemo, sets, reg);
+  const fs::path dir = fs::path(::testing::TempDir()) / name;
+  fs::remove_all(dir);
+  Session s(sc, reg);
+  RunWriter w(dir.string(), sc);
+  {
+    AsyncRunWriter async(w);
+    TickRecord r;
+    while (!s.finished()) {
+      s.tick(r);
+      async.push(r);
+    }
+  }
+  w.finish(s, 1.0);
+  return dir;
+}
+
+TEST(RunWriter, WritesEveryOutputFile) {
+  const fs::path dir = run_to("demo_a", {"duration=5"});
+  for (const char* f : {"log.csv", "trace.csv", "events.jsonl", "metrics.json", "scenario.resolved.yaml"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  std::ifstream log(dir / "log.csv");
+  std::string header;
+  std::getline(log, header);
+  EXPECT_EQ(header.rfind("t,stylus_x,stylus_y,stylus_z,p_h_x", 0), 0u);
+  for (const char* col : {"p_d_z", "p_c_z", "f_e_z", "f_h_z", "sat_z", "contact_state"})
+    EXPECT_NE(header.find(col), std::string::npos) << col;
+  long rows = 0;
+  for (std::string line; std::getline(log, line);) ++rows;
+  EXPECT_EQ(rows, 5000);
+  const std::string metrics = slurp(dir / "metrics.json");
+  for (const char* key : {"\"outcome\": \"success\"", "\"md_N\"", "\"delta_fmax_N\"", "\"real_time_factor\"",
+                          "\"saturation_activations\"", "\"mean_force_N\"", "\"peak_force_N\"", "\"sim_seconds\""})
+    EXPECT_NE(metrics.find(key), std::string::npos) << key;
+}
+
+TEST(RunWriter, SameSeedGivesAByteIdenticalLog) {
+  const std::vector<std::string> sets = {"duration=10", "remote.sensor.noise_std=0.1", "seed=9"};
+  const fs::path a = run_to("det_a", sets), b = run_to("det_b", sets);
+  EXPECT_EQ(slurp(a / "log.csv"), slurp(b / "log.csv"));
+  EXPECT_EQ(slurp(a / "trace.csv"), slurp(b / "trace.csv"));
+  EXPECT_EQ(slurp(a / "scenario.resolved.yaml"), slurp(b / "scenario.resolved.yaml"));
+}
+
+TEST(RunWriter, UnwritableOutputIsAClearError) {
+  const BlockRegistry reg = test::builtin_registry();
+  const Scenario sc = load_scenario(kDemo, {}, reg);
+  try {
+    RunWriter w("/proc/forbidden/out", sc);
+    FAIL();
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("/proc/forbidden/out"), std::string::npos);
+  }
+}
+
+}  // namespace
+}  // namespace teleop
