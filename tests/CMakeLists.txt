@@ -1,5 +1,7 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# Broken-plugin fixtures (tests/plugin_host) are built here; tests/cli uses them too.
+set(TELEOP_FIXTURE_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/plugin_host/fixture_plugins)
 set(TELEOP_SKIP_TESTS "" CACHE STRING "Test folders not to build (developer convenience)")
 
 # Every test folder (unit/, engine/, sim/, ...) registers its own targets with gtest_discover_tests.

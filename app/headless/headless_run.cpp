@@ -10,6 +10,9 @@
 #include <filesystem>
 
 #include "teleop/core/clock.h"
+#include "teleop/core/contact_classifier.h"
+#include "teleop/core/mapping.h"
+#include "teleop/core/tremor_filter.h"
 #include "teleop/engine/async_writer.h"
 #include "teleop/engine/run_writer.h"
 #include "teleop/engine/scenario.h"
@@ -68,6 +71,62 @@ int list_plugins(const QStringList& plugin_dirs) {
                 qPrintable(r.kind.isEmpty() ? "?" : r.kind), r.loaded ? "loaded" : "FAILED",
                 qPrintable(r.path));
     if (!r.loaded) std::printf("%-24s reason: %s\n", "", qPrintable(r.error));
+  }
+  return 0;
+}
+
+namespace {
+void print_table(const std::string& title, const std::string& intro, const ParamTable& table) {
+  std::printf("\n### %s\n\n%s\n\n", title.c_str(), intro.c_str());
+  if (table.empty()) {
+    std::printf("(no parameters)\n");
+    return;
+  }
+  std::printf("| key | type | unit | default | range | description |\n|---|---|---|---|---|---|\n");
+  for (const ParamSpec& s : table) {
+    std::string def = s.default_text;
+    if (s.element_count() > 0) {
+      def.clear();
+      for (size_t i = 0; i < s.default_numbers.size(); ++i) {
+        def += (i ? ", " : "") + (s.type == ParamType::kBool ? std::string(s.default_numbers[i] ? "true" : "false")
+                                                            : format_double(s.default_numbers[i]));
+      }
+      if (s.type == ParamType::kMat3) {
+        def.clear();
+        for (int r = 0; r < 3; ++r) {
+          def += r ? ", [" : "[";
+          for (int c = 0; c < 3; ++c) def += (c ? ", " : "") + format_double(s.default_numbers[static_cast<size_t>(3 * r + c)]);
+          def += "]";
+        }
+      }
+      if (s.default_numbers.size() > 1) def = "[" + def + "]";
+    }
+    std::string range;
+    if (!s.choices.empty()) {
+      for (const auto& c : s.choices) range += (range.empty() ? "" : ", ") + c;
+    } else if (s.element_count() > 0 && s.type != ParamType::kBool && (s.min > -1e299 || s.max < 1e299)) {
+      range = format_double(s.min) + " .. " + format_double(s.max);
+    }
+    std::printf("| `%s` | %s | %s | %s | %s | %s |\n", s.name.c_str(), to_string(s.type), s.unit.c_str(),
+                def.c_str(), range.c_str(), s.description.c_str());
+  }
+}
+}  // namespace
+
+int print_parameter_reference(const QStringList& plugin_dirs) {
+  host::PluginHost host;
+  BlockRegistry registry;
+  host.load_all(host::PluginHost::search_path(plugin_dirs), registry);
+  print_table("Top level", "Keys at the top of the file.", run_param_table());
+  print_table("`mapping:`", "1:1 stylus -> end-effector mapping.", StylusMapping::param_table());
+  print_table("`filter:`", "Moving-average tremor filter (position and Markley orientation).",
+              TremorFilter::param_table());
+  print_table("`contact:`", "Contact-state classification.", ContactClassifier::param_table());
+  print_table("`safety:`", "Safety limits.", safety_param_table());
+  print_table("`metrics:`", "Reference figures for MD and delta-f_max.", metrics_param_table());
+  for (const auto* e : registry.entries()) {
+    print_table("`" + std::string(to_string(e->info.kind)) + ": { plugin: " + e->info.id + " }`",
+                e->info.description + " (version " + e->info.version + ")", e->info.params);
   }
   return 0;
 }

@@ -21,6 +21,10 @@ int run_headless(const HeadlessOptions& options);
 /// Prints every plugin found on the search path with its load status; returns 0.
 int list_plugins(const QStringList& plugin_dirs);
 
+/// Prints the scenario schema (every section and parameter, from the blocks' parameter tables)
+/// as Markdown; docs/scenarios.md embeds this output. Returns 0.
+int print_parameter_reference(const QStringList& plugin_dirs);
+
 /// Name of the embedded default scenario (":/scenarios/<name>.yaml").
 QString default_scenario_name();
 

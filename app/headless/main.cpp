@@ -38,8 +38,10 @@ int main(int argc, char** argv) {
                                        QStringLiteral("DIR"));
   const QCommandLineOption list(QStringLiteral("list-plugins"),
                                 QStringLiteral("List plugins with their load status and exit."));
+  const QCommandLineOption params(QStringLiteral("list-parameters"),
+                                  QStringLiteral("Print every scenario key (Markdown) and exit."));
   const QCommandLineOption quiet(QStringLiteral("quiet"), QStringLiteral("Print errors only."));
-  cli.addOptions({headless, scenario, out, seed, duration, set, plugin_path, list, quiet});
+  cli.addOptions({headless, scenario, out, seed, duration, set, plugin_path, list, params, quiet});
   if (!cli.parse(QCoreApplication::arguments())) {
     std::fprintf(stderr, "teleop-console: error: %s\n(see --help)\n", qPrintable(cli.errorText()));
     return 2;
@@ -52,6 +54,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (cli.isSet(list)) return teleop::app::list_plugins(cli.values(plugin_path));
+  if (cli.isSet(params)) return teleop::app::print_parameter_reference(cli.values(plugin_path));
 
   teleop::app::HeadlessOptions opt;
   opt.scenario = cli.value(scenario);

@@ -1,0 +1,60 @@
+#include "teleop/operator/simulated_operator.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace teleop::op {
+
+BlockInfo block_info() {
+  BlockInfo info;
+  info.id = "simulated_operator";
+  info.kind = BlockKind::kDevice;
+  info.version = "0.1.0";
+  info.description =
+      "Simulated human writing Hershey text on a Touch-class haptic device, reacting to the "
+      "rendered force";
+  info.params = operator_param_table();
+  return info;
+}
+
+std::unique_ptr<Device> create_device(const ParamValues& values, const BlockContext& ctx) {
+  if (ctx.rate_hz <= 0) throw ConfigError("control rate must be positive");
+  const OperatorParams p = parse_operator_params(values);
+  const TrialDraw d = draw_trial(p, ctx.seed);
+  TextLayout layout = layout_hershey_text(p.writing.text, p.writing.font, p.writing.letter_height);
+  return std::make_unique<SimulatedOperatorDevice>(p, d, std::move(layout), ctx.rate_hz);
+}
+
+SimulatedOperatorDevice::SimulatedOperatorDevice(const OperatorParams& p, const TrialDraw& d,
+                                                 TextLayout layout, int rate_hz)
+    : device_(p.device, 1.0 / rate_hz),
+      hand_(p, d, std::move(layout), p.device.apparent_mass, d.target_force_device, 1.0 / rate_hz),
+      dt_(1.0 / rate_hz),
+      sample_every_(std::max<std::int64_t>(1, std::llround(rate_hz / p.device.rate))) {
+  held_.stylus.p = device_.quantize(hand_.position());
+  held_.valid = true;
+}
+
+void SimulatedOperatorDevice::read(std::int64_t tick, DeviceSample& out) noexcept {
+  // Advance the physics to `tick` (at most a few steps if ticks were skipped).
+  std::int64_t steps = last_tick_ < 0 ? 0 : std::clamp<std::int64_t>(tick - last_tick_, 0, 16);
+  for (; steps > 0; --steps) {
+    const Vec3 f_ext = rendered_ + device_.end_stop_force(hand_.position(), hand_.velocity());
+    hand_.step(f_ext);
+  }
+  last_tick_ = tick;
+  if (tick % sample_every_ == 0) {
+    const Vec3 x = hand_.position();
+    held_.valid = x.allFinite() && hand_.velocity().allFinite();
+    if (held_.valid) held_.stylus.p = device_.quantize(x);
+    held_.stylus.q = Quat::Identity();
+  }
+  held_.engaged = hand_.engaged();
+  out = held_;
+}
+
+void SimulatedOperatorDevice::write(const Vec3& force) noexcept {
+  rendered_ = device_.render(force);
+}
+
+}  // namespace teleop::op

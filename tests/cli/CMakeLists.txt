@@ -1,0 +1,46 @@
+# Command-line behaviour of teleop-console, as a user sees it: exit codes, messages, outputs.
+set(exe $<TARGET_FILE:teleop-console>)
+set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
+set(data ${CMAKE_CURRENT_SOURCE_DIR}/data)
+function(cli_test name exit regex)
+  add_test(NAME cli.${name}
+    COMMAND ${CMAKE_COMMAND} "-DCMD=${ARGN}" -DEXPECT_EXIT=${exit} "-DEXPECT_REGEX=${regex}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+endfunction()
+
+cli_test(default_scenario_runs 0 "outcome +success;results +${out}/demo"
+         ${exe} --headless --out ${out}/demo)
+cli_test(bad_key_exit_2 2 "bad_key.yaml:4:3: key 'controller.stifness': unknown key; did you mean 'stiffness'"
+         ${exe} --headless --scenario ${data}/bad_key.yaml --out ${out}/bad_key)
+cli_test(bad_csv_exit_2 2 "bad_stylus.csv:3: column 'z': expected a finite number"
+         ${exe} --headless --scenario ${data}/bad_csv.yaml --out ${out}/bad_csv)
+cli_test(missing_scenario_exit_2 2 "nope.yaml: cannot open"
+         ${exe} --headless --scenario ${data}/nope.yaml --out ${out}/nope)
+cli_test(bad_set_exit_2 2 "--set filter.window: value 0 is outside the range"
+         ${exe} --headless --set filter.window=0 --out ${out}/bad_set)
+cli_test(unknown_option_exit_2 2 "Unknown option"
+         ${exe} --headless --frobnicate)
+cli_test(safety_stop_exit_1 1 "outcome +safety_stop"
+         ${exe} --headless --set safety.force_limit=5 --out ${out}/stop)
+cli_test(version 0 "teleop-console [0-9]+\\.[0-9]+\\.[0-9]+" ${exe} --version)
+cli_test(list_plugins_reports_failures 0
+         "admittance +1\\.0\\.0 +controller +loaded;FAILED;reason: API version mismatch"
+         ${exe} --list-plugins --plugin-path ${TELEOP_FIXTURE_PLUGIN_DIR})
+
+# Same seed and inputs give a byte-identical log.
+add_test(NAME cli.same_seed_same_log
+  COMMAND ${CMAKE_COMMAND} -E compare_files ${out}/seed_a/log.csv ${out}/seed_b/log.csv)
+cli_test(seed_run_a 0 "" ${exe} --headless --quiet --seed 7 --set remote.sensor.noise_std=0.1 --out ${out}/seed_a)
+cli_test(seed_run_b 0 "" ${exe} --headless --quiet --seed 7 --set remote.sensor.noise_std=0.1 --out ${out}/seed_b)
+set_tests_properties(cli.same_seed_same_log PROPERTIES DEPENDS "cli.seed_run_a;cli.seed_run_b")
+
+add_test(NAME layering
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DEXE=${exe} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+
+# The parameter reference in docs/scenarios.md is generated; check it matches the code (only when
+# every plugin is built, since the reference lists them all).
+if(TELEOP_BUILD_SIM AND NOT TELEOP_SKIP_PLUGINS)
+  add_test(NAME docs.scenarios_reference_in_sync
+    COMMAND ${CMAKE_COMMAND} -DEXE=${exe} -DDOC=${PROJECT_SOURCE_DIR}/docs/scenarios.md
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_docs.cmake)
+endif()

@@ -1,0 +1,18 @@
+# docs/scenarios.md must hold exactly what `teleop-console --list-parameters` prints today.
+execute_process(COMMAND ${EXE} --list-parameters OUTPUT_VARIABLE generated RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "--list-parameters failed")
+endif()
+file(READ ${DOC} doc)
+string(FIND "${doc}" "<!-- BEGIN GENERATED -->\n" b)
+string(FIND "${doc}" "<!-- END GENERATED -->" e)
+if(b LESS 0 OR e LESS 0)
+  message(FATAL_ERROR "${DOC}: generated-section markers missing")
+endif()
+math(EXPR start "${b} + 25")
+math(EXPR len "${e} - ${start}")
+string(SUBSTRING "${doc}" ${start} ${len} section)
+if(NOT section STREQUAL generated)
+  message(FATAL_ERROR "${DOC} is out of date: regenerate its reference with\n"
+    "  (cat docs/scenarios.head.md; echo '<!-- BEGIN GENERATED -->'; teleop-console --list-parameters; echo '<!-- END GENERATED -->') > docs/scenarios.md")
+endif()

@@ -1,0 +1,26 @@
+# Layering rules, checked on the sources and on the built executable:
+#  - the core and the engine include no Qt and no Simbody headers;
+#  - only sim/ includes Simbody;
+#  - the headless executable does not link any GUI library.
+file(GLOB_RECURSE core_files ${SRC}/app/core/*.h ${SRC}/app/core/*.cpp ${SRC}/app/engine/*.h ${SRC}/app/engine/*.cpp)
+foreach(f IN LISTS core_files)
+  file(STRINGS ${f} bad REGEX "#include *<(Q[A-Za-z]+|Simbody|SimTK|osg)")
+  if(bad)
+    message(FATAL_ERROR "${f} breaks the layering: ${bad}")
+  endif()
+endforeach()
+file(GLOB_RECURSE all_files ${SRC}/app/*.h ${SRC}/app/*.cpp ${SRC}/plugins/*.h ${SRC}/plugins/*.cpp)
+foreach(f IN LISTS all_files)
+  file(STRINGS ${f} bad REGEX "#include *[<\"](Simbody|SimTKcommon|SimTKmath|simbody/)")
+  if(bad)
+    message(FATAL_ERROR "${f} includes Simbody outside sim/: ${bad}")
+  endif()
+endforeach()
+execute_process(COMMAND readelf -d ${EXE} OUTPUT_VARIABLE dyn RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "readelf failed on ${EXE}")
+endif()
+if(dyn MATCHES "Qt6Widgets|Qt6Gui|Qt6OpenGL|libosg|libGL|SimTK")
+  message(FATAL_ERROR "the headless executable links a GUI or simulation library:\n${dyn}")
+endif()
+message("layering OK")

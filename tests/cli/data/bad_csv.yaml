@@ -1,0 +1,3 @@
+name: "bad csv"
+duration: 1
+device: { plugin: replay, file: bad_stylus.csv }
