@@ -1,0 +1,98 @@
+#pragma once
+// Internal: Eigen <-> SimTK conversions and the scene's Simbody force element. Include only
+// from teleop_sim sources (compiled with -UNDEBUG).
+#include <Simbody.h>
+
+#include <array>
+
+#include "teleop/sim/board_contact.h"
+#include "teleop/sim/kinematics.h"
+
+namespace teleop::sim::detail {
+
+inline SimTK::Vec3 to_simtk(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+inline Vec3 to_eigen(const SimTK::Vec3& v) { return {v[0], v[1], v[2]}; }
+inline SimTK::Transform to_simtk(const Iso3& x) {
+  SimTK::Mat33 m;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m(r, c) = x.linear()(r, c);
+  return SimTK::Transform(SimTK::Rotation(m, true), to_simtk(Vec3(x.translation())));
+}
+inline Iso3 to_eigen(const SimTK::Transform& x) {
+  Iso3 out = Iso3::Identity();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out.linear()(r, c) = x.R()[r][c];
+  out.translation() = to_eigen(x.p());
+  return out;
+}
+
+/// Set-points written by the scene before each step, read by the force element.
+struct ServoSetpoint {
+  Vec6 q_ref = Vec6::Zero();
+  Vec6 qd_ref = Vec6::Zero();
+  Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Identity();  ///< M(q), refreshed
+};
+
+/// Joint servo torques and the board contact on the chalk tip, in one Force::Custom element
+/// (one calcForce per evaluation). Servo: tau = g(q) + M (wn^2 e + 2 zeta wn e'), e = q_ref - q,
+/// clamped to the URDF effort. Scaling the PD by the full joint-space inertia M (refreshed by
+/// the scene every few ms) gives every mode the same bandwidth; a diagonal PD tuned on M_ii is
+/// unstable under explicit integration in some poses, because Simbody has no rotor inertia to
+/// decouple the joints the way a real geared arm's reflected rotor inertia does.
+class SceneForces : public SimTK::Force::Custom::Implementation {
+ public:
+  SceneForces(const Chain& chain, const std::array<SimTK::MobilizedBody, kJoints>& mobods,
+              const ServoSetpoint& setpoint, double kp, double kd, const Vec3& gravity,
+              const BoardParams& board, const Iso3& sphere_in_last, double sphere_radius)
+      : chain_(chain),
+        mobods_(mobods),
+        sp_(setpoint),
+        kp_(kp),
+        kd_(kd),
+        g_(gravity),
+        board_(board),
+        sphere_B_(to_simtk(Vec3(sphere_in_last.translation()))),
+        radius_(sphere_radius) {}
+
+  void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
+                 SimTK::Vector_<SimTK::Vec3>& /*particle_forces*/,
+                 SimTK::Vector& mobility_forces) const override {
+    Vec6 q, u;
+    for (int i = 0; i < kJoints; ++i) {
+      q[i] = mobods_[static_cast<size_t>(i)].getOneQ(s, 0);
+      u[i] = mobods_[static_cast<size_t>(i)].getOneU(s, 0);
+    }
+    Chain::Frames f;
+    chain_.forward(q, f);
+    Vec6 tau;
+    chain_.gravity_torques(f, g_, tau);
+    tau.noalias() += sp_.M * (kp_ * (sp_.q_ref - q) + kd_ * (sp_.qd_ref - u));
+    for (int i = 0; i < kJoints; ++i) {
+      const double limit = chain_.model().joints[static_cast<size_t>(i)].effort;
+      const double t = std::clamp(tau[i], -limit, limit);
+      mobods_[static_cast<size_t>(i)].applyOneMobilityForce(s, 0, t, mobility_forces);
+    }
+    const SimTK::MobilizedBody& last = mobods_[kJoints - 1];
+    const SimTK::Vec3 c = last.findStationLocationInGround(s, sphere_B_);
+    const SimTK::Vec3 v = last.findStationVelocityInGround(s, sphere_B_);
+    const ContactResult cr = board_contact(board_, to_eigen(c), radius_, to_eigen(v),
+                                           to_eigen(last.getBodyAngularVelocity(s)));
+    if (cr.touching) {
+      const SimTK::Vec3 p_B = last.findStationAtGroundPoint(s, to_simtk(cr.point));
+      last.applyForceToBodyPoint(s, p_B, to_simtk(cr.force), body_forces);
+    }
+  }
+  SimTK::Real calcPotentialEnergy(const SimTK::State& /*s*/) const override { return 0.0; }
+
+ private:
+  const Chain& chain_;
+  std::array<SimTK::MobilizedBody, kJoints> mobods_;
+  const ServoSetpoint& sp_;
+  double kp_, kd_;  ///< wn^2 and 2 zeta wn
+  Vec3 g_;
+  BoardParams board_;
+  SimTK::Vec3 sphere_B_;
+  double radius_;
+};
+
+}  // namespace teleop::sim::detail
