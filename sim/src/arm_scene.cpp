@@ -142,6 +142,8 @@ struct ArmScene::Impl {
     const SimTK::MobilizedBody& last = mobods[kJoints - 1];
     const Iso3 X_G_tip = to_eigen(last.getBodyTransform(s)) * X_last_tip;
     out.ee = to_pose(X_G_tip);
+    out.joint_count = kJoints;
+    for (int j = 0; j < kJoints; ++j) out.joint_positions[static_cast<size_t>(j)] = mobods[static_cast<size_t>(j)].getOneQ(s, 0);
     out.tip_position = X_G_tip.translation();
     const Vec3 rel = out.tip_position - cfg.board.point;
     out.tip_surface = Vec3(rel.dot(board_u), rel.dot(board_v), rel.dot(cfg.board.normal));

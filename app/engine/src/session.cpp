@@ -186,6 +186,8 @@ void Session::tick(TickRecord& out) noexcept {
   out.f_h = v3(fout.force_device);
   out.tip_surface = v3(remote_state_.tip_surface);
   out.normal_force = remote_state_.normal_force;
+  out.joints = remote_state_.joint_positions;
+  out.joint_count = static_cast<std::uint8_t>(remote_state_.joint_count);
   for (int j = 0; j < 3; ++j) out.sat[static_cast<size_t>(j)] = ctrl_out_.saturated[static_cast<size_t>(j)];
   out.contact_state = static_cast<std::uint8_t>(cs);
   out.engaged = mout.engaged;

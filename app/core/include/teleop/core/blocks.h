@@ -3,6 +3,7 @@
 /// order: Device::read -> (mapping, filters) -> Controller::step -> Remote::step ->
 /// Feedback::step -> Device::write. Every step()/read()/write() is noexcept and must not
 /// allocate, lock, log or throw; configuration (which may) happens in the factories.
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -125,6 +126,10 @@ struct RemoteState {
                                     ///< z along its outward normal (what the chalk trace records)
   double normal_force = 0.0;      ///< ground-truth normal force magnitude at the tip (N)
   bool in_contact = false;        ///< ground-truth contact flag
+  /// Measured joint positions (rad) of an articulated remote, for the 3D view and recordings.
+  static constexpr int kMaxJoints = 7;
+  std::array<double, kMaxJoints> joint_positions{};
+  int joint_count = 0;            ///< 0 for a remote without joints (e.g. the ideal point)
   std::uint32_t events = kEventNone;  ///< RemoteEvent bits raised this tick
 };
 

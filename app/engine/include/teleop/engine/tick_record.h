@@ -23,6 +23,8 @@ struct TickRecord {
   V3 f_h{};              ///< force rendered on the device, H_b
   V3 tip_surface{};      ///< tool tip in the contact surface frame
   double normal_force = 0.0;  ///< ground-truth normal force at the tip (N)
+  std::array<double, 7> joints{};  ///< measured joint positions (rad), `joint_count` used
+  std::uint8_t joint_count = 0;
   std::array<std::uint8_t, 3> sat{};  ///< per-axis saturation flags
   std::uint8_t contact_state = 0;     ///< ContactState
   std::uint8_t engaged = 0;
