@@ -100,6 +100,9 @@ struct ArmScene::Impl {
     }
     integ->setAllowInterpolation(false);
     integ->initialize(s0);
+    manual = integ->getState();
+    system.realize(manual, SimTK::Stage::Velocity);  // a copied State does not carry its cache
+    manual_euler = c.integrator == IntegratorKind::kSemiExplicitEuler;
     prev_v_com = to_eigen(mobods[kJoints - 1].findStationVelocityInGround(s0, com_last));
     prev_omega = Vec3::Zero();
     board_axes(c.board, board_u, board_v);
@@ -126,7 +129,12 @@ struct ArmScene::Impl {
   long long tick = 0;
   std::uint32_t pending_events = kEventNone;
 
-  const SimTK::State& state() const { return integ->getState(); }
+  /// Fixed-step semi-explicit Euler is done here by hand on `manual` (see advance()); the
+  /// integrator object then only serves the error-controlled reference method.
+  SimTK::State manual;
+  bool manual_euler = false;
+
+  const SimTK::State& state() const { return manual_euler ? manual : integ->getState(); }
 
   /// setpoint.M = M(q) of `s` (realized to Position). No allocation: M_buf is 6x6 already.
   void refresh_mass_matrix(const SimTK::State& s) {
@@ -197,6 +205,27 @@ std::uint32_t ArmScene::update_reference(const RemoteCommand& cmd) noexcept {
 
 void ArmScene::advance() noexcept {
   Impl& m = *impl_;
+  if (m.manual_euler) {
+    // Semi-explicit (symplectic) Euler, exactly what SemiExplicitEulerIntegrator does for pin
+    // joints (qdot = u): u1 = u0 + h udot(t0, q0, u0), q1 = q0 + h u1. Done by hand because the
+    // integrator needs reinitialize() after every set-point change, which roughly doubled the
+    // cost of a tick (an extra realization and event bookkeeping).
+    SimTK::State& s = m.manual;
+    s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);  // the set-points changed
+    m.system.realize(s, SimTK::Stage::Acceleration);
+    const double h = m.cfg.dt;
+    double udot[kJoints];
+    for (int i = 0; i < kJoints; ++i) udot[i] = s.getUDot()[i];
+    SimTK::Vector& u = s.updU();
+    for (int i = 0; i < kJoints; ++i) u[i] += h * udot[i];
+    double u1[kJoints];
+    for (int i = 0; i < kJoints; ++i) u1[i] = u[i];
+    SimTK::Vector& q = s.updQ();
+    for (int i = 0; i < kJoints; ++i) q[i] += h * u1[i];
+    ++m.tick;
+    s.updTime() = static_cast<double>(m.tick) * h;
+    return;
+  }
   // The set-points are not state variables: invalidate the cached forces so the integrator
   // re-evaluates them (Stage::Dynamics) before the step.
   m.integ->updAdvancedState().invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
