@@ -18,6 +18,7 @@
 #include "teleop/engine/scenario.h"
 #include "teleop/engine/session.h"
 #include "teleop/host/plugin_host.h"
+#include "teleop/host/scenario_paths.h"
 
 namespace teleop::app {
 
@@ -141,7 +142,7 @@ int run_headless(const HeadlessOptions& opt) {
     for (const QString& s : opt.sets) sets.push_back(s.toStdString());
 
     QString out_dir = opt.out_dir;
-    QString scenario_path = opt.scenario;
+    QString scenario_path = host::resolve_scenario(opt.scenario);  // bare name: user, then installed
     if (scenario_path.isEmpty()) {
       if (out_dir.isEmpty()) out_dir = QStringLiteral("results/") + default_scenario_name();
       scenario_path = materialize_default(QDir(out_dir).filePath(QStringLiteral("inputs")));

@@ -2,11 +2,50 @@
 // built) lives in a separate library so that headless runs never load Widgets or OpenGL.
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <dlfcn.h>
+
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string_view>
 
 #include "headless_run.h"
 
+#ifndef TELEOP_GUI_LIBDIR
+#define TELEOP_GUI_LIBDIR "lib"
+#endif
+
+namespace {
+
+// GUI mode (no --headless/--list-*/--help/--version, a display present): loads
+// <exe dir>/../lib/libteleop-gui.so before any QCoreApplication exists and runs it. Returns -1
+// (after saying why) when the console should run headless instead.
+int run_gui(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string_view a = argv[i];
+    if (a == "--headless" || a.starts_with("--list-") || a == "--help" || a == "-h" ||
+        a == "--help-all" || a == "--version" || a == "-v") {
+      return -1;
+    }
+  }
+  if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) return -1;
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  const std::string lib = (exe.parent_path() / ".." / TELEOP_GUI_LIBDIR / "libteleop-gui.so").string();
+  void* handle = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
+  using Entry = int (*)(int, char**);
+  const auto entry = handle ? reinterpret_cast<Entry>(dlsym(handle, "teleop_gui_main")) : nullptr;
+  if (!entry) {
+    std::fprintf(stderr, "teleop-console: GUI unavailable (%s); running headless\n", dlerror());
+    return -1;
+  }
+  return entry(argc, argv);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (const int rc = run_gui(argc, argv); rc >= 0) return rc;
   QCoreApplication app(argc, argv);
   QCoreApplication::setApplicationName(QStringLiteral("teleop-console"));
   QCoreApplication::setApplicationVersion(QStringLiteral(TELEOP_VERSION));
@@ -20,8 +59,10 @@ int main(int argc, char** argv) {
   cli.addVersionOption();
   const QCommandLineOption headless(QStringLiteral("headless"),
                                     QStringLiteral("Run without a GUI, as fast as possible."));
-  const QCommandLineOption scenario(QStringLiteral("scenario"), QStringLiteral("Scenario YAML file."),
-                                    QStringLiteral("FILE"));
+  const QCommandLineOption scenario(QStringLiteral("scenario"),
+      QStringLiteral("Scenario YAML file, or a bare name (no slash, .yaml optional) looked up in "
+                     "$XDG_DATA_HOME/teleop-console/scenarios, then the installed scenarios."),
+      QStringLiteral("FILE|NAME"));
   const QCommandLineOption out(QStringLiteral("out"),
                                QStringLiteral("Output directory (default: results/<scenario>)."),
                                QStringLiteral("DIR"));
@@ -47,7 +88,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (cli.isSet(QStringLiteral("help"))) cli.showHelp(0);
-  if (cli.isSet(QStringLiteral("version"))) cli.showVersion();
+  if (cli.isSet(QStringLiteral("version"))) {  // help2man format: "name version", then notices
+    std::printf("teleop-console %s\nCopyright (C) 2026 The Teleop Console developers.\n", TELEOP_VERSION);
+    return 0;
+  }
   if (!cli.positionalArguments().isEmpty()) {
     std::fprintf(stderr, "teleop-console: error: unexpected argument '%s' (see --help)\n",
                  qPrintable(cli.positionalArguments().first()));
@@ -65,10 +109,5 @@ int main(int argc, char** argv) {
   opt.plugin_dirs = cli.values(plugin_path);
   opt.quiet = cli.isSet(quiet);
 
-  const bool has_display = qEnvironmentVariableIsSet("DISPLAY") ||
-                           qEnvironmentVariableIsSet("WAYLAND_DISPLAY");
-  if (!cli.isSet(headless) && has_display && !opt.quiet) {
-    std::fprintf(stderr, "teleop-console: the GUI is not built yet; running headless\n");
-  }
   return teleop::app::run_headless(opt);
 }

@@ -44,3 +44,14 @@ if(TELEOP_BUILD_SIM AND NOT TELEOP_SKIP_PLUGINS)
     COMMAND ${CMAKE_COMMAND} -DEXE=${exe} -DDOC=${PROJECT_SOURCE_DIR}/docs/scenarios.md
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_docs.cmake)
 endif()
+
+# The Simbody arm writing on the blackboard (issue 3), headless: success, trace written.
+if(TARGET remote_simbody_arm)
+  cli_test(simbody_demo_runs 0 "outcome +success;saturation activation"
+           ${exe} --headless --scenario ${PROJECT_SOURCE_DIR}/resources/scenarios/simbody-wall-demo.yaml
+           --out ${out}/simbody)
+  add_test(NAME cli.simbody_demo_trace_written
+    COMMAND ${CMAKE_COMMAND} -DFILE=${out}/simbody/trace.csv -DMIN_LINES=1000
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_lines.cmake)
+  set_tests_properties(cli.simbody_demo_trace_written PROPERTIES DEPENDS cli.simbody_demo_runs)
+endif()

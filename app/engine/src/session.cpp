@@ -118,20 +118,17 @@ void Session::tick(TickRecord& out) noexcept {
     events |= kEventEngaged;
     record_event(kEventEngaged, 0.0);
   }
-  Vec3 p_h = ctrl_out_.p_c;
-  Quat q_h = ctrl_out_.q_c;
-  int activations = 0;
-  if (mout.engaged) {
-    p_h = TremorFilter::step(filter_p_, pos_filter_s_, mout.target.p);
-    q_h = OrientationFilter::step(filter_p_, rot_filter_s_, mout.target.q);
-    // 3. Interaction controller, on the sensor reading taken at the start of this tick.
-    ControllerInputs cin{p_h, q_h, remote_state_.sensor, remote_state_.ee.q};
-    controller_->step(cin, ctrl_out_);
-    activations = ctrl_out_.activations;
-    if (activations > 0) {
-      events |= kEventSaturationOn;
-      record_event(kEventSaturationOn, ctrl_out_.force_base.norm());
-    }
+  // While disengaged the mapping holds its last target, so the robot stays under admittance
+  // control around a fixed reference (compliant hold) and the force is still measured.
+  const Vec3 p_h = TremorFilter::step(filter_p_, pos_filter_s_, mout.target.p);
+  const Quat q_h = OrientationFilter::step(filter_p_, rot_filter_s_, mout.target.q);
+  // 3. Interaction controller, on the sensor reading taken at the start of this tick.
+  ControllerInputs cin{p_h, q_h, remote_state_.sensor, remote_state_.ee.q};
+  controller_->step(cin, ctrl_out_);
+  const int activations = ctrl_out_.activations;
+  if (activations > 0) {
+    events |= kEventSaturationOn;
+    record_event(kEventSaturationOn, ctrl_out_.force_base.norm());
   }
 
   // 4. Safety: the raw sensed force, independent of the controller plugin.

@@ -28,9 +28,17 @@ BlockRegistry::Factory make_factory(Iface* plugin) {
 
 }  // namespace
 
+// True when the executable runs from this build tree (not from an installed or unpacked copy,
+// which must never pick up plugins from the build tree it was packaged from).
+static bool running_from_build_tree() {
+  const QString build = QFileInfo(QStringLiteral(TELEOP_BUILD_TREE_DIR)).canonicalFilePath();
+  const QString exe = QFileInfo(exe_dir()).canonicalFilePath();
+  return !build.isEmpty() && !exe.isEmpty() && (exe + QLatin1Char('/')).startsWith(build + QLatin1Char('/'));
+}
+
 QStringList PluginHost::search_path(const QStringList& user_dirs) {
   QStringList candidates;
-  candidates << QStringLiteral(TELEOP_BUILD_PLUGIN_DIR);
+  if (running_from_build_tree()) candidates << QStringLiteral(TELEOP_BUILD_PLUGIN_DIR);
   if (!exe_dir().isEmpty()) {
     candidates << QDir(exe_dir()).filePath(QStringLiteral("../" TELEOP_PLUGIN_SUBDIR));
   }

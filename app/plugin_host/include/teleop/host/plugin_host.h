@@ -31,7 +31,8 @@ class PluginHost {
   PluginHost(const PluginHost&) = delete;
   PluginHost& operator=(const PluginHost&) = delete;
 
-  /// The search path: the build tree's plugin folder, the install folder relative to the
+  /// The search path: the build tree's plugin folder (only when the executable runs from the
+  /// build tree), the install folder relative to the
   /// executable (bin/../lib/teleop-console/plugins), TELEOP_PLUGIN_PATH entries, then
   /// `user_dirs`. Never the current directory (empty path entries are ignored). Duplicates
   /// (same canonical folder) are listed once.

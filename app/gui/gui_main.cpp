@@ -1,0 +1,78 @@
+// teleop-gui entry point: teleop-console dlopen()s this library in GUI mode and calls
+// teleop_gui_main() before any QCoreApplication exists.
+#include <QApplication>
+#include <QCommandLineParser>
+#include <QSurfaceFormat>
+#include <QTimer>
+#include <cstdio>
+
+#include "main_window.h"
+#include "teleop_gui.h"
+
+namespace {
+
+/// OSG in Debian is a GL2 fixed-function build: ask for a compatibility profile.
+void set_default_gl_format() {
+  QSurfaceFormat f = QSurfaceFormat::defaultFormat();
+  f.setRenderableType(QSurfaceFormat::OpenGL);
+  f.setProfile(QSurfaceFormat::CompatibilityProfile);
+  f.setDepthBufferSize(24);
+  f.setSamples(4);
+  QSurfaceFormat::setDefaultFormat(f);
+}
+
+}  // namespace
+
+extern "C" int teleop_gui_main(int argc, char** argv) {
+  set_default_gl_format();
+  QApplication app(argc, argv);
+  QApplication::setApplicationName(QStringLiteral("teleop-console"));
+  QApplication::setOrganizationName(QStringLiteral("teleop-console"));
+
+  QCommandLineParser cli;
+  cli.addHelpOption();
+  const QCommandLineOption scenario(QStringLiteral("scenario"), QStringLiteral("Scenario YAML file."),
+                                    QStringLiteral("FILE"));
+  const QCommandLineOption plugin_path(QStringLiteral("plugin-path"),
+                                       QStringLiteral("Extra plugin folder. Repeatable."),
+                                       QStringLiteral("DIR"));
+  const QCommandLineOption screenshot(QStringLiteral("screenshot"),
+                                      QStringLiteral("Run, save a PNG of the window, exit."),
+                                      QStringLiteral("FILE"));
+  const QCommandLineOption run_for(QStringLiteral("run-for"),
+                                   QStringLiteral("With --screenshot: seconds of real-time running."),
+                                   QStringLiteral("S"), QStringLiteral("5"));
+  cli.addOptions({scenario, plugin_path, screenshot, run_for});
+  // Options of headless mode are accepted and ignored here.
+  for (const char* name : {"out", "seed", "duration", "set"}) {
+    cli.addOption(QCommandLineOption(QString::fromLatin1(name), QString(), QStringLiteral("V")));
+  }
+  cli.addOption(QCommandLineOption(QStringLiteral("quiet")));
+  if (!cli.parse(QApplication::arguments())) {
+    std::fprintf(stderr, "teleop-console: error: %s\n", qPrintable(cli.errorText()));
+    return 2;
+  }
+
+  teleop::gui::MainWindow window(cli.values(plugin_path));
+  window.show();
+  const bool loaded = cli.isSet(scenario) ? window.open_scenario(cli.value(scenario))
+                                          : window.open_default_scenario();
+  if (cli.isSet(screenshot)) {
+    if (!loaded) {
+      std::fprintf(stderr, "teleop-console: no scenario loaded: %s\n", qPrintable(window.last_error()));
+      return 2;
+    }
+    const QString file = cli.value(screenshot);
+    const double seconds = cli.value(run_for).toDouble();
+    QTimer::singleShot(300, &window, [&window] { window.start(); });
+    QTimer::singleShot(300 + static_cast<int>(seconds * 1000), &window, [&window, file] {
+      window.pause();
+      QTimer::singleShot(150, &window, [&window, file] {
+        const bool ok = window.grab().save(file, "PNG");
+        std::fprintf(stderr, "teleop-console: %s %s\n", ok ? "saved" : "could not save", qPrintable(file));
+        QApplication::exit(ok ? 0 : 1);
+      });
+    });
+  }
+  return QApplication::exec();
+}

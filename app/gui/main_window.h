@@ -1,0 +1,115 @@
+#pragma once
+/// \file The operator's main window: scenario menu, simulation controls, 3D view, live plots,
+/// plugins & parameters, status bar with the safety banner. Owns the loop thread (LoopRunner)
+/// and only talks to the running Session through its command queue.
+#include <QMainWindow>
+#include <QStringList>
+#include <memory>
+
+#include "loop_runner.h"
+#include "teleop/engine/registry.h"
+#include "teleop/engine/scenario.h"
+#include "teleop/host/plugin_host.h"
+
+class QAction;
+class QLabel;
+class QMenu;
+class QTimer;
+class QWidget;
+
+namespace teleop::gui {
+
+class PlotPanel;
+class ParamsPanel;
+class SceneView;
+
+/// The main window.
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+ public:
+  /// Loads the plugins from the search path (plus `plugin_dirs`) and builds the UI; no scenario
+  /// is loaded yet (call open_scenario() or open_default_scenario()).
+  explicit MainWindow(const QStringList& plugin_dirs, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  /// Stops the run and loads `path`; on failure shows the error (file, line, key) in a dialog,
+  /// keeps the current scenario and returns false.
+  bool open_scenario(const QString& path);
+  /// Loads C-virtual-feedback-saturation.yaml when present, otherwise the first scenario.
+  bool open_default_scenario();
+  /// Every scenario file offered in the Scenario menu (installed, then the user's folder).
+  QStringList scenario_files() const;
+  /// The user's scenario folder ($XDG_DATA_HOME/teleop-console/scenarios).
+  static QString user_scenario_dir();
+
+  /// Name of the loaded scenario ("" when none).
+  QString scenario_name() const;
+  /// The Scenario-menu actions for the listed files, in order (Ctrl+1..9 for the first nine).
+  QList<QAction*> scenario_actions() const { return scenario_actions_; }
+  QAction* start_pause_action() const { return start_pause_; }
+  QAction* step_action() const { return step_; }
+  QAction* reset_action() const { return reset_; }
+  LoopRunner& runner() { return *runner_; }
+  PlotPanel* plots() const { return plots_; }
+  SceneView* scene() const { return scene_; }
+  ParamsPanel* params() const { return params_; }
+  /// Applies the parameter panel's values at the next tick boundary; false (and the reason in
+  /// the panel) when a value is invalid or the blocks reject it.
+  bool apply_parameters();
+  /// The text of the last load or apply error (for tests).
+  QString last_error() const { return last_error_; }
+  /// True while the safety banner is shown.
+  bool safety_banner_visible() const;
+
+ public slots:
+  void start();
+  void pause();
+  void toggle_run();
+  void step_once();
+  void reset();
+
+ private:
+  void build_menus();
+  void rebuild_scenario_menu();
+  void add_recent(const QString& path);
+  void drain();
+  void update_status();
+  void show_plugins_dialog();
+  void show_error(const QString& title, const QString& text);
+  std::unique_ptr<Session> make_session(const Scenario& sc);
+
+  host::PluginHost host_;
+  BlockRegistry registry_;
+  std::unique_ptr<LoopRunner> runner_;
+  Scenario scenario_;
+  bool has_scenario_ = false;
+  QString scenario_path_;
+  QString last_error_;
+  QString resource_dir_;
+
+  SceneView* scene_ = nullptr;
+  PlotPanel* plots_ = nullptr;
+  ParamsPanel* params_ = nullptr;
+  QWidget* banner_ = nullptr;
+  QLabel* banner_text_ = nullptr;
+  QMenu* scenario_menu_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
+  QList<QAction*> scenario_actions_;
+  QAction* start_pause_ = nullptr;
+  QAction* step_ = nullptr;
+  QAction* reset_ = nullptr;
+  QLabel* st_time_ = nullptr;
+  QLabel* st_rate_ = nullptr;
+  QLabel* st_overruns_ = nullptr;
+  QLabel* st_contact_ = nullptr;
+  QLabel* st_safety_ = nullptr;
+  QLabel* st_note_ = nullptr;
+  QTimer* drain_timer_ = nullptr;
+  QTimer* plot_timer_ = nullptr;
+  std::int64_t last_tick_ = -1;
+  TickRecord last_{};
+  bool have_last_ = false;
+  bool safety_latched_ = false;
+};
+
+}  // namespace teleop::gui

@@ -1,0 +1,218 @@
+#include "plot_dock.h"
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileDialog>
+#include <QHBoxLayout>
+#include <QPushButton>
+#include <QTextStream>
+#include <QVBoxLayout>
+#include <qcustomplot.h>
+
+namespace teleop::gui {
+
+namespace {
+constexpr double kWindow = 10.0;  // s
+
+QCPGraph* line(QCustomPlot* p, const QString& name, const QColor& c, QCPAxis* y = nullptr) {
+  QCPGraph* g = p->addGraph(p->xAxis, y ? y : p->yAxis);
+  g->setName(name);
+  g->setPen(QPen(c, 1.6));
+  g->setAdaptiveSampling(true);
+  return g;
+}
+
+QCPGraph* shading(QCustomPlot* p) {
+  QCPGraph* g = p->addGraph(p->xAxis, p->yAxis2);
+  g->setName(QStringLiteral("saturated"));
+  g->setPen(Qt::NoPen);
+  g->setBrush(QColor(230, 60, 40, 55));
+  g->setLineStyle(QCPGraph::lsStepLeft);
+  p->yAxis2->setRange(0, 1);
+  p->yAxis2->setVisible(false);
+  return g;
+}
+
+void style_plot(QCustomPlot* p, const QString& ylabel) {
+  p->yAxis->setLabel(ylabel);
+  p->xAxis->setLabel(QStringLiteral("t (s)"));
+  p->legend->setVisible(true);
+  p->legend->setFont(QFont(p->font().family(), 8));
+  p->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignLeft);
+  p->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
+  p->axisRect()->setRangeZoom(Qt::Vertical | Qt::Horizontal);
+  p->setNoAntialiasingOnDrag(true);
+  p->setMinimumHeight(150);
+}
+}  // namespace
+
+PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
+  force_ = new QCustomPlot(this);
+  pos_ = new QCustomPlot(this);
+  force_->setObjectName(QStringLiteral("forcePlot"));
+  style_plot(force_, QStringLiteral("force (N)"));
+  style_plot(pos_, QStringLiteral("position (m)"));
+  sat_force_ = shading(force_);
+  sat_pos_ = shading(pos_);
+  f_contact_ = line(force_, QStringLiteral("contact f_ee (normal)"), QColor(20, 90, 200));
+  f_device_ = line(force_, QStringLiteral("rendered f_h"), QColor(220, 120, 0));
+  p_h_ = line(pos_, QStringLiteral("p_h"), QColor(120, 120, 120));
+  p_d_ = line(pos_, QStringLiteral("p_d"), QColor(230, 120, 0));
+  p_c_ = line(pos_, QStringLiteral("p_c"), QColor(20, 140, 60));
+  sat_force_->removeFromLegend();
+  force_->yAxis->setRange(-16, 4);
+  force_->xAxis->setRange(0, kWindow);
+  pos_->xAxis->setRange(0, kWindow);
+
+  pause_ = new QPushButton(tr("Pause plots"), this);
+  pause_->setCheckable(true);
+  connect(pause_, &QPushButton::toggled, this, &PlotPanel::set_paused);
+  auto* png = new QPushButton(tr("Export PNG…"), this);
+  auto* csv = new QPushButton(tr("Export CSV…"), this);
+  connect(png, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, tr("Export plots"), QStringLiteral("plots.png"),
+                                                   tr("PNG images (*.png)"));
+    if (!f.isEmpty()) export_png(f);
+  });
+  connect(csv, &QPushButton::clicked, this, [this] {
+    const QString f = QFileDialog::getSaveFileName(this, tr("Export visible data"),
+                                                   QStringLiteral("plots.csv"), tr("CSV (*.csv)"));
+    if (!f.isEmpty()) export_csv(f);
+  });
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(pause_);
+  buttons->addWidget(png);
+  buttons->addWidget(csv);
+  buttons->addStretch();
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(2, 2, 2, 2);
+  layout->addLayout(buttons);
+  layout->addWidget(force_, 3);
+  layout->addWidget(pos_, 2);
+  configure(2, -7.25, -12.16);
+}
+
+void PlotPanel::apply_band(double mean, double peak) {
+  force_->clearItems();
+  auto* band = new QCPItemRect(force_);
+  band->topLeft->setTypeX(QCPItemPosition::ptAxisRectRatio);
+  band->bottomRight->setTypeX(QCPItemPosition::ptAxisRectRatio);
+  band->topLeft->setCoords(0, std::max(mean, peak));
+  band->bottomRight->setCoords(1, std::min(mean, peak));
+  band->setPen(Qt::NoPen);
+  band->setBrush(QColor(60, 160, 90, 40));
+  band->setLayer(QStringLiteral("background"));
+  const double values[2] = {mean, peak};
+  const char* names[2] = {"freehand mean %1 N", "freehand peak %1 N"};
+  for (int i = 0; i < 2; ++i) {
+    auto* l = new QCPItemStraightLine(force_);
+    l->point1->setCoords(0, values[i]);
+    l->point2->setCoords(1, values[i]);
+    l->setPen(QPen(QColor(40, 140, 70), 1.2, i == 0 ? Qt::DashLine : Qt::DotLine));
+    auto* label = new QCPItemText(force_);
+    label->position->setTypeX(QCPItemPosition::ptAxisRectRatio);
+    label->position->setCoords(0.99, values[i]);
+    label->setPositionAlignment(Qt::AlignRight | Qt::AlignBottom);
+    label->setText(QString::fromLatin1(names[i]).arg(values[i], 0, 'f', 2));
+    label->setColor(QColor(40, 120, 60));
+    label->setFont(QFont(font().family(), 8));
+  }
+}
+
+void PlotPanel::configure(int axis, double mean, double peak) {
+  axis_ = std::clamp(axis, 0, 2);
+  const char* n = axis_ == 0 ? "x" : axis_ == 1 ? "y" : "z";
+  f_contact_->setName(QStringLiteral("contact f_ee %1").arg(QLatin1String(n)));
+  f_device_->setName(QStringLiteral("rendered f_h %1").arg(QLatin1String(n)));
+  p_h_->setName(QStringLiteral("p_h %1").arg(QLatin1String(n)));
+  p_d_->setName(QStringLiteral("p_d %1").arg(QLatin1String(n)));
+  p_c_->setName(QStringLiteral("p_c %1").arg(QLatin1String(n)));
+  apply_band(mean, peak);
+  clear();
+}
+
+void PlotPanel::clear() {
+  for (QCPGraph* g : {f_contact_, f_device_, sat_force_, sat_pos_, p_h_, p_d_, p_c_}) g->data()->clear();
+  history_.clear();
+  last_t_ = 0.0;
+  force_->xAxis->setRange(0, kWindow);
+  pos_->xAxis->setRange(0, kWindow);
+  dirty_ = true;
+  refresh();
+}
+
+void PlotPanel::add(const TickRecord& r) {
+  history_.push_back(r);
+  while (!history_.empty() && history_.front().t < r.t - kWindow - 0.5) history_.pop_front();
+  last_t_ = r.t;
+  if (r.tick % 2 != 0) return;  // 500 Hz is plenty for a ~1000 px wide plot
+  const auto a = static_cast<size_t>(axis_);
+  const double sat = r.sat[a] ? 1.0 : 0.0;
+  f_contact_->addData(r.t, r.f_ee[a]);
+  f_device_->addData(r.t, r.f_h[a]);
+  sat_force_->addData(r.t, sat);
+  sat_pos_->addData(r.t, sat);
+  p_h_->addData(r.t, r.p_h[a]);
+  p_d_->addData(r.t, r.p_d[a]);
+  p_c_->addData(r.t, r.p_c[a]);
+  dirty_ = true;
+}
+
+int PlotPanel::point_count() const { return f_contact_->dataCount(); }
+
+void PlotPanel::set_paused(bool paused) {
+  paused_ = paused;
+  if (pause_->isChecked() != paused) pause_->setChecked(paused);
+}
+
+void PlotPanel::refresh() {
+  if (paused_ || !dirty_) return;
+  dirty_ = false;
+  const double t0 = std::max(0.0, last_t_ - kWindow);
+  for (QCPGraph* g : {f_contact_, f_device_, sat_force_, sat_pos_, p_h_, p_d_, p_c_}) {
+    g->data()->removeBefore(t0 - 0.5);
+  }
+  force_->xAxis->setRange(t0, t0 + kWindow);
+  pos_->xAxis->setRange(t0, t0 + kWindow);
+  bool found = false;
+  QCPRange pr = p_h_->data()->valueRange(found);
+  if (found) {
+    for (QCPGraph* g : {p_d_, p_c_}) {
+      bool f2 = false;
+      const QCPRange r2 = g->data()->valueRange(f2);
+      if (f2) pr.expand(r2);
+    }
+    const double pad = std::max(1e-3, 0.1 * pr.size());
+    pos_->yAxis->setRange(pr.lower - pad, pr.upper + pad);
+  }
+  QElapsedTimer timer;
+  timer.start();
+  force_->replot(QCustomPlot::rpQueuedRefresh);
+  pos_->replot(QCustomPlot::rpQueuedRefresh);
+  const double ms = timer.nsecsElapsed() * 1e-6;
+  replot_ms_ = replot_ms_ == 0.0 ? ms : 0.9 * replot_ms_ + 0.1 * ms;
+}
+
+bool PlotPanel::export_png(const QString& path) {
+  force_->replot();
+  pos_->replot();
+  return grab().save(path, "PNG");
+}
+
+bool PlotPanel::export_csv(const QString& path) const {
+  QFile f(path);
+  if (!f.open(QIODevice::WriteOnly | QIODevice::Truncate | QIODevice::Text)) return false;
+  QTextStream out(&f);
+  const QCPRange range = force_->xAxis->range();
+  const auto a = static_cast<size_t>(axis_);
+  out << "t,f_ee_n,f_h_n,p_h_n,p_d_n,p_c_n,saturated,contact_state\n";
+  for (const TickRecord& r : history_) {
+    if (r.t < range.lower || r.t > range.upper) continue;
+    out << QString::number(r.t, 'f', 4) << ',' << r.f_ee[a] << ',' << r.f_h[a] << ',' << r.p_h[a]
+        << ',' << r.p_d[a] << ',' << r.p_c[a] << ',' << int(r.sat[a]) << ','
+        << int(r.contact_state) << '\n';
+  }
+  return f.error() == QFile::NoError;
+}
+
+}  // namespace teleop::gui

@@ -1,0 +1,62 @@
+#pragma once
+/// \file Live plots (QCustomPlot): board-normal contact force with the freehand reference band,
+/// rendered device force, p_h / p_d / p_c on the normal axis, saturation shading. 10 s rolling
+/// window repainted at 30 Hz; pause, PNG and CSV export of the visible window.
+#include <QWidget>
+#include <deque>
+
+#include "teleop/engine/tick_record.h"
+
+class QCustomPlot;
+class QCPGraph;
+class QPushButton;
+
+namespace teleop::gui {
+
+/// The plots widget (put in a dock by the main window).
+class PlotPanel : public QWidget {
+  Q_OBJECT
+ public:
+  explicit PlotPanel(QWidget* parent = nullptr);
+
+  /// Sets the normal axis (0 x, 1 y, 2 z) and the freehand reference figures (N).
+  void configure(int axis, double human_mean, double human_peak);
+  /// Removes all data.
+  void clear();
+  /// Appends one record (cheap; decimated to 500 Hz for drawing).
+  void add(const TickRecord& r);
+  /// Redraws if new data arrived and not paused (driven by a 30 Hz timer).
+  void refresh();
+  /// Points currently held in the force graph.
+  int point_count() const;
+  /// Mean time of the last replots (ms).
+  double mean_replot_ms() const { return replot_ms_; }
+  /// Writes the visible window as CSV / PNG; false on I/O failure.
+  bool export_csv(const QString& path) const;
+  bool export_png(const QString& path);
+  QCustomPlot* force_plot() const { return force_; }
+
+ public slots:
+  void set_paused(bool paused);
+
+ private:
+  QCustomPlot* force_;
+  QCustomPlot* pos_;
+  QCPGraph* f_contact_;
+  QCPGraph* f_device_;
+  QCPGraph* sat_force_;
+  QCPGraph* sat_pos_;
+  QCPGraph* p_h_;
+  QCPGraph* p_d_;
+  QCPGraph* p_c_;
+  QPushButton* pause_;
+  std::deque<TickRecord> history_;  // last ~10 s at full rate, for CSV
+  int axis_ = 2;
+  bool paused_ = false;
+  bool dirty_ = false;
+  double last_t_ = 0.0;
+  double replot_ms_ = 0.0;
+  void apply_band(double mean, double peak);
+};
+
+}  // namespace teleop::gui

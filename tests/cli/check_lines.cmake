@@ -1,0 +1,10 @@
+# Fails unless FILE exists and has at least MIN_LINES lines.
+if(NOT EXISTS ${FILE})
+  message(FATAL_ERROR "${FILE} was not written")
+endif()
+file(STRINGS ${FILE} lines)
+list(LENGTH lines n)
+if(n LESS MIN_LINES)
+  message(FATAL_ERROR "${FILE}: ${n} lines, expected at least ${MIN_LINES}")
+endif()
+message("${FILE}: ${n} lines")
