@@ -42,6 +42,8 @@ class MainWindow : public QMainWindow {
   /// The user's scenario folder ($XDG_DATA_HOME/teleop-console/scenarios).
   static QString user_scenario_dir();
 
+  /// Path of the loaded scenario file ("" when none).
+  QString current_scenario_path() const { return scenario_path_; }
   /// Name of the loaded scenario ("" when none).
   QString scenario_name() const;
   /// The Scenario-menu actions for the listed files, in order (Ctrl+1..9 for the first nine).

@@ -94,7 +94,7 @@ UrdfModel::UrdfModel(const std::string& urdf_path) : root_(new osg::Group) {
           const auto* mesh = static_cast<const urdf::Mesh*>(vis->geometry.get());
           std::string file = mesh->filename;
           if (file.rfind("file://", 0) == 0) file = file.substr(7);
-          const std::filesystem::path p = std::filesystem::path(file).is_absolute() ? file : dir / file;
+          const std::filesystem::path p = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : dir / file;
           std::string err;
           osg::ref_ptr<osg::Node> node = load_mesh(p.string(), &err);
           if (!node) throw std::runtime_error("cannot load mesh " + p.string() + ": " + err);

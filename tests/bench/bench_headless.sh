@@ -1,17 +1,29 @@
 #!/usr/bin/env bash
-# Real-time factor of the headless ideal-wall demo (30 s at 1 kHz, log written), N runs.
-#   tests/bench/bench_headless.sh [build-dir] [runs]
+# Real-time factor of a headless run (log written), N runs; prints min / median / max.
+#   tests/bench/bench_headless.sh [build-dir] [runs] [scenario.yaml]
+# Without a scenario: the embedded ideal-wall demo (30 s at 1 kHz).
 set -euo pipefail
 build=${1:-build/default}
 runs=${2:-7}
+scenario=${3:-}
 exe="$build/bin/teleop-console"
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
+args=(--headless --quiet)
+[ -n "$scenario" ] && args+=(--scenario "$scenario")
 factors=()
+cpu=()
+TIMEFORMAT='%U %S'
 for i in $(seq "$runs"); do
-  "$exe" --headless --quiet --out "$out/run$i"
+  t=$( { time "$exe" "${args[@]}" --out "$out/run$i" >/dev/null; } 2>&1 )
+  sim=$(sed -n 's/.*"sim_seconds": \([0-9.e+-]*\).*/\1/p' "$out/run$i/metrics.json")
   factors+=("$(sed -n 's/.*"real_time_factor": \([0-9.e+-]*\).*/\1/p' "$out/run$i/metrics.json")")
+  cpu+=("$(echo "$t $sim" | awk '{printf "%.3f", $3 / ($1 + $2)}')")
 done
-printf '%s\n' "${factors[@]}" | sort -g | awk '{a[NR]=$1} END {
-  printf "headless ideal-wall demo, %d runs: real-time factor min %.0fx, median %.0fx, max %.0fx\n",
-         NR, a[1], a[int((NR+1)/2)], a[NR]}'
+summary() {
+  sort -g | awk -v what="$1" '{a[NR]=$1} END {
+    printf "  %-44s min %6.0fx  median %6.0fx  max %6.0fx\n", what, a[1], a[int((NR+1)/2)], a[NR]}'
+}
+echo "${scenario:-embedded ideal-wall demo}, $runs runs (load average $(cut -d' ' -f1 /proc/loadavg)):"
+printf '%s\n' "${factors[@]}" | summary "real-time factor (sim time / loop wall time)"
+printf '%s\n' "${cpu[@]}" | summary "sim time / process CPU time (whole process)"

@@ -1,7 +1,8 @@
 #pragma once
 /// \file Writes a run's output directory: log.csv (one row per tick), trace.csv (chalk trace),
-/// events.jsonl, metrics.json and scenario.resolved.yaml. Rows are formatted with
-/// std::to_chars (shortest round-trip text), so logs are exact and byte-identical across runs.
+/// events.jsonl, metrics.json and scenario.resolved.yaml. CSV numbers are SI values in fixed
+/// point with 9 decimals (1e-9 resolution, trailing zeros trimmed; larger magnitudes in
+/// shortest round-trip form), so logs are byte-identical across runs with the same inputs.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -10,6 +11,9 @@
 #include "teleop/engine/tick_record.h"
 
 namespace teleop {
+
+/// Formats `x` for the CSV logs into `out` (at least 32 bytes); returns the length.
+size_t format_log_number(double x, char* out) noexcept;
 
 /// Buffered writer of a CSV file (flushes every 1 MiB and on close).
 class CsvFile {
