@@ -141,6 +141,28 @@ std::string check_value(const ParamSpec& spec, const ParamValue& v) {
   return "";
 }
 
+ParamValues resolve_params(const std::string& block, const ParamTable& table,
+                           const ParamValues& values) {
+  std::vector<std::string> names;
+  for (const ParamSpec& s : table) names.push_back(s.name);
+  ParamValues out = ParamValues::defaults(table);
+  for (const auto& [name, value] : values.all()) {
+    const ParamSpec* spec = find_spec(table, name);
+    if (spec == nullptr) {
+      std::string msg = block + ": unknown parameter '" + name + "'";
+      const std::string near = closest_match(name, names);
+      if (!near.empty()) msg += "; did you mean '" + near + "'?";
+      throw ConfigError(msg);
+    }
+    const std::string why = check_value(*spec, value);
+    if (!why.empty()) throw ConfigError(block + ": parameter '" + name + "': " + why);
+    ParamValue v = value;
+    v.type = spec->type;
+    out.set(name, std::move(v));
+  }
+  return out;
+}
+
 const ParamSpec* find_spec(const ParamTable& table, const std::string& name) {
   for (const ParamSpec& s : table)
     if (s.name == name) return &s;

@@ -1,6 +1,5 @@
 #include "teleop/admittance/controller.h"
 
-#include "resolve_params.h"
 
 namespace teleop::admittance {
 
@@ -26,7 +25,7 @@ BlockInfo block_info() {
 }
 
 std::unique_ptr<Controller> make_controller(const ParamValues& values, const BlockContext& ctx) {
-  const ParamValues resolved = detail::resolve_params("admittance", block_info().params, values);
+  const ParamValues resolved = resolve_params("admittance", block_info().params, values);
   return std::make_unique<AdmittanceController>(resolved, ctx);
 }
 

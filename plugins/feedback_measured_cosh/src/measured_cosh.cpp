@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "clamp.h"
-#include "resolve_params.h"
 
 namespace teleop::measured_cosh {
 
@@ -35,7 +34,7 @@ BlockInfo block_info() {
 }
 
 std::unique_ptr<Feedback> make_feedback(const ParamValues& values, const BlockContext&) {
-  const ParamValues v = detail::resolve_params("measured_cosh", block_info().params, values);
+  const ParamValues v = resolve_params("measured_cosh", block_info().params, values);
   MeasuredCoshFeedback::Params p;
   p.max_expected_force = v.vec3("max_expected_force");
   p.device_force_limit = v.scalar("device_force_limit");

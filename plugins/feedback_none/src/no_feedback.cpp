@@ -1,6 +1,5 @@
 #include "teleop/no_feedback/no_feedback.h"
 
-#include "resolve_params.h"
 
 namespace teleop::no_feedback {
 
@@ -14,7 +13,7 @@ BlockInfo block_info() {
 }
 
 std::unique_ptr<Feedback> make_feedback(const ParamValues& values, const BlockContext&) {
-  detail::resolve_params("none", block_info().params, values);
+  resolve_params("none", block_info().params, values);
   return std::make_unique<NoFeedback>();
 }
 

@@ -1,7 +1,6 @@
 #include "teleop/virtual_spring_damper/virtual_spring_damper.h"
 
 #include "clamp.h"
-#include "resolve_params.h"
 
 namespace teleop::virtual_spring_damper {
 
@@ -24,7 +23,7 @@ BlockInfo block_info() {
 
 std::unique_ptr<Feedback> make_feedback(const ParamValues& values, const BlockContext&) {
   const ParamValues v =
-      detail::resolve_params("virtual_spring_damper", block_info().params, values);
+      resolve_params("virtual_spring_damper", block_info().params, values);
   VirtualSpringDamperFeedback::Params p;
   p.stiffness = v.vec3("stiffness");
   p.damping = v.vec3("damping");

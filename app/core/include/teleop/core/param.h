@@ -95,6 +95,12 @@ class ParamValues {
 /// sentence saying what was expected.
 std::string check_value(const ParamSpec& spec, const ParamValue& v);
 
+/// Overlays `values` on the defaults of `table`, rejecting unknown keys (with a "did you mean")
+/// and checking every value: what a block factory calls first. Throws ConfigError
+/// "<block>: parameter '<key>': <reason>" or "<block>: unknown parameter '<key>'".
+ParamValues resolve_params(const std::string& block, const ParamTable& table,
+                           const ParamValues& values);
+
 /// Finds a spec by name, or nullptr.
 const ParamSpec* find_spec(const ParamTable& table, const std::string& name);
 
