@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include "clamp.h"
 
 namespace teleop::measured_cosh {
 
@@ -71,7 +70,7 @@ void MeasuredCoshFeedback::step(const FeedbackInputs& in, FeedbackOutputs& out) 
   const Vec3 f_max = m.cwiseAbs() * params_.max_expected_force;
   Vec3 rendered;
   for (int j = 0; j < 3; ++j) rendered[j] = map_axis(f[j], kLn4 / f_max[j]);
-  detail_feedback::clamp_to_limit(rendered, params_.device_force_limit, in.device_force_limit, out);
+  clamp_feedback(rendered, params_.device_force_limit, in.device_force_limit, out);
 }
 
 }  // namespace teleop::measured_cosh

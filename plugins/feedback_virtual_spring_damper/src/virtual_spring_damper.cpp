@@ -1,6 +1,5 @@
 #include "teleop/virtual_spring_damper/virtual_spring_damper.h"
 
-#include "clamp.h"
 
 namespace teleop::virtual_spring_damper {
 
@@ -47,7 +46,7 @@ void VirtualSpringDamperFeedback::step(const FeedbackInputs& in, FeedbackOutputs
   const Vec3 err = in.R_rb_to_hb * (in.p_h - in.p_c);
   const Vec3 err_rate = in.R_rb_to_hb * (in.q_e.normalized().toRotationMatrix() * in.error_rate_ee);
   const Vec3 f = -(params_.stiffness.cwiseProduct(err) + params_.damping.cwiseProduct(err_rate));
-  detail_feedback::clamp_to_limit(f, params_.device_force_limit, in.device_force_limit, out);
+  clamp_feedback(f, params_.device_force_limit, in.device_force_limit, out);
 }
 
 }  // namespace teleop::virtual_spring_damper

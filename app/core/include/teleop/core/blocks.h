@@ -92,6 +92,28 @@ struct FeedbackOutputs {
   bool clamped = false;              ///< true when the force limit scaled the output down
 };
 
+/// Writes `f` into `out.force_device` scaled down (direction kept) to the smaller of the two
+/// limits, setting `out.clamped`; a non-finite `f` renders zero. Every feedback plugin ends with
+/// this, so the device limit holds whatever the strategy computes.
+inline void clamp_feedback(const Vec3& f, double param_limit, double device_limit,
+                           FeedbackOutputs& out) noexcept {
+  const double limit = param_limit < device_limit ? param_limit : device_limit;
+  const double lim = limit > 0.0 ? limit : 0.0;
+  out.clamped = false;
+  if (!f.allFinite()) {
+    out.force_device.setZero();
+    out.clamped = true;
+    return;
+  }
+  const double n = f.norm();
+  if (n > lim) {
+    out.force_device = n > 0.0 ? Vec3(f * (lim / n)) : Vec3::Zero();
+    out.clamped = true;
+  } else {
+    out.force_device = f;
+  }
+}
+
 /// A force-feedback strategy (measured cosh mapping, virtual spring-damper, none, ...).
 class Feedback {
  public:
