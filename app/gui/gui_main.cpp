@@ -31,17 +31,17 @@ extern "C" int teleop_gui_main(int argc, char** argv) {
 
   QCommandLineParser cli;
   cli.addHelpOption();
-  const QCommandLineOption scenario(QStringLiteral("scenario"), QStringLiteral("Scenario YAML file."),
-                                    QStringLiteral("FILE"));
+  const QCommandLineOption scenario(QStringLiteral("scenario"),
+                                    QStringLiteral("Scenario YAML file."), QStringLiteral("FILE"));
   const QCommandLineOption plugin_path(QStringLiteral("plugin-path"),
                                        QStringLiteral("Extra plugin folder. Repeatable."),
                                        QStringLiteral("DIR"));
   const QCommandLineOption screenshot(QStringLiteral("screenshot"),
                                       QStringLiteral("Run, save a PNG of the window, exit."),
                                       QStringLiteral("FILE"));
-  const QCommandLineOption run_for(QStringLiteral("run-for"),
-                                   QStringLiteral("With --screenshot: seconds of real-time running."),
-                                   QStringLiteral("S"), QStringLiteral("5"));
+  const QCommandLineOption run_for(
+      QStringLiteral("run-for"), QStringLiteral("With --screenshot: seconds of real-time running."),
+      QStringLiteral("S"), QStringLiteral("5"));
   cli.addOptions({scenario, plugin_path, screenshot, run_for});
   // Options of headless mode are accepted and ignored here.
   for (const char* name : {"out", "seed", "duration", "set"}) {
@@ -59,7 +59,8 @@ extern "C" int teleop_gui_main(int argc, char** argv) {
                                           : window.open_default_scenario();
   if (cli.isSet(screenshot)) {
     if (!loaded) {
-      std::fprintf(stderr, "teleop-console: no scenario loaded: %s\n", qPrintable(window.last_error()));
+      std::fprintf(stderr, "teleop-console: no scenario loaded: %s\n",
+                   qPrintable(window.last_error()));
       return 2;
     }
     const QString file = cli.value(screenshot);
@@ -69,7 +70,8 @@ extern "C" int teleop_gui_main(int argc, char** argv) {
       window.pause();
       QTimer::singleShot(150, &window, [&window, file] {
         const bool ok = window.grab().save(file, "PNG");
-        std::fprintf(stderr, "teleop-console: %s %s\n", ok ? "saved" : "could not save", qPrintable(file));
+        std::fprintf(stderr, "teleop-console: %s %s\n", ok ? "saved" : "could not save",
+                     qPrintable(file));
         QApplication::exit(ok ? 0 : 1);
       });
     });

@@ -22,7 +22,9 @@ std::string make_realtime(int priority) {
   return note;
 }
 
-LoopRunner::LoopRunner() { thread_ = std::thread([this] { thread_main(); }); }
+LoopRunner::LoopRunner() {
+  thread_ = std::thread([this] { thread_main(); });
+}
 
 LoopRunner::~LoopRunner() {
   push({Cmd::kQuit, nullptr});

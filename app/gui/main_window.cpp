@@ -22,6 +22,7 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QVBoxLayout>
+#include <cmath>
 
 #include "params_dock.h"
 #include "plot_dock.h"
@@ -35,10 +36,14 @@ namespace {
 
 const char* contact_name(std::uint8_t s) {
   switch (static_cast<ContactState>(s)) {
-    case ContactState::kNoContact: return "no contact";
-    case ContactState::kCollision: return "collision";
-    case ContactState::kPenetration: return "penetration";
-    case ContactState::kSaturation: return "saturation";
+    case ContactState::kNoContact:
+      return "no contact";
+    case ContactState::kCollision:
+      return "collision";
+    case ContactState::kPenetration:
+      return "penetration";
+    case ContactState::kSaturation:
+      return "saturation";
   }
   return "?";
 }
@@ -58,6 +63,32 @@ double metric_value(const Scenario& sc, const char* key, double fallback) {
              : fallback;
 }
 
+V3 vec_or(const ParamValues& p, const char* a, const char* b, V3 fallback) {
+  for (const char* key : {a, b}) {
+    if (p.contains(key) && p.get(key).numbers.size() == 3) {
+      const auto& n = p.get(key).numbers;
+      return {n[0], n[1], n[2]};
+    }
+  }
+  return fallback;
+}
+
+// Configures the plots from the scenario: board normal/point in R_b, the normal in the device
+// frame (R_Hb->Rb transposed), the metrics axis and the freehand figures.
+void configure_plots(PlotPanel* plots, const Scenario& sc) {
+  V3 n = vec_or(sc.remote.values, "board.normal", "wall.normal", {0, 0, 1});
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (len > 0) n = {n[0] / len, n[1] / len, n[2] / len};
+  const V3 point = vec_or(sc.remote.values, "board.point", "wall.point", {0, 0, 0});
+  V3 nd = n;
+  if (sc.mapping.contains("rotation") && sc.mapping.get("rotation").numbers.size() == 9) {
+    const auto& r = sc.mapping.get("rotation").numbers;  // rows of R_Hb->Rb
+    for (int c = 0; c < 3; ++c) nd[c] = r[c] * n[0] + r[3 + c] * n[1] + r[6 + c] * n[2];
+  }
+  plots->configure(axis_index(sc), n, point, nd, metric_value(sc, "human_mean_N", -7.25),
+                   metric_value(sc, "human_peak_N", -12.16));
+}
+
 }  // namespace
 
 MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainWindow(parent) {
@@ -72,8 +103,9 @@ MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainW
   v->setSpacing(0);
   banner_ = new QWidget(central);
   banner_->setObjectName(QStringLiteral("safetyBanner"));
-  banner_->setStyleSheet(QStringLiteral("#safetyBanner { background: #c0141e; } QLabel { color: white; "
-                                        "font-size: 16pt; font-weight: bold; }"));
+  banner_->setStyleSheet(
+      QStringLiteral("#safetyBanner { background: #c0141e; } QLabel { color: white; "
+                     "font-size: 16pt; font-weight: bold; }"));
   auto* bl = new QHBoxLayout(banner_);
   banner_text_ = new QLabel(banner_);
   auto* banner_reset = new QPushButton(tr("Reset"), banner_);
@@ -93,12 +125,12 @@ MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainW
   addDockWidget(Qt::RightDockWidgetArea, plot_dock);
 
   params_ = new ParamsPanel(registry_, this);
-  auto* params_dock = new QDockWidget(tr("Plugins && parameters"), this);
+  auto* params_dock = new QDockWidget(tr("Plugins & parameters"), this);
   params_dock->setObjectName(QStringLiteral("paramsDock"));
   params_dock->setWidget(params_);
   addDockWidget(Qt::LeftDockWidgetArea, params_dock);
   connect(params_, &ParamsPanel::apply_requested, this, [this] { apply_parameters(); });
-  resizeDocks({params_dock, plot_dock}, {300, 560}, Qt::Horizontal);
+  resizeDocks({params_dock, plot_dock}, {270, 470}, Qt::Horizontal);
 
   // Status bar.
   st_time_ = new QLabel(this);
@@ -108,13 +140,13 @@ MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainW
   st_safety_ = new QLabel(this);
   st_note_ = new QLabel(this);
   for (QLabel* l : {st_time_, st_rate_, st_overruns_, st_contact_, st_safety_}) {
-    l->setMinimumWidth(110);
+    l->setMinimumWidth(150);
     statusBar()->addWidget(l);
   }
   statusBar()->addPermanentWidget(st_note_);
 
   build_menus();
-  plots_->setMinimumWidth(420);
+  plots_->setMinimumWidth(380);
   resize(1280, 800);
 
   drain_timer_ = new QTimer(this);
@@ -179,9 +211,11 @@ QString MainWindow::user_scenario_dir() {
 
 QStringList MainWindow::scenario_files() const {
   QStringList files;
-  for (const QString& dir : {QDir(resource_dir_).filePath(QStringLiteral("scenarios")), user_scenario_dir()}) {
+  for (const QString& dir :
+       {QDir(resource_dir_).filePath(QStringLiteral("scenarios")), user_scenario_dir()}) {
     const QDir d(dir);
-    for (const QString& f : d.entryList({QStringLiteral("*.yaml"), QStringLiteral("*.yml")}, QDir::Files, QDir::Name)) {
+    for (const QString& f : d.entryList({QStringLiteral("*.yaml"), QStringLiteral("*.yml")},
+                                        QDir::Files, QDir::Name)) {
       files << d.absoluteFilePath(f);
     }
   }
@@ -250,8 +284,9 @@ bool MainWindow::open_scenario(const QString& path) {
                    .arg(QString::fromStdString(e.key())));
     return false;
   } catch (const std::exception& e) {
-    show_error(tr("Scenario not loaded"),
-               tr("%1: %2\n\nThe current scenario stays loaded.").arg(path, QString::fromUtf8(e.what())));
+    show_error(
+        tr("Scenario not loaded"),
+        tr("%1: %2\n\nThe current scenario stays loaded.").arg(path, QString::fromUtf8(e.what())));
     return false;
   }
   runner_->load(std::move(session));
@@ -262,7 +297,7 @@ bool MainWindow::open_scenario(const QString& path) {
   banner_->hide();
   have_last_ = false;
   last_tick_ = -1;
-  plots_->configure(axis_index(sc), metric_value(sc, "human_mean_N", -7.25), metric_value(sc, "human_peak_N", -12.16));
+  configure_plots(plots_, sc);
   scene_->set_scenario(sc, resource_dir_);
   params_->set_scenario(sc);
   setWindowTitle(tr("%1 — Teleop Console").arg(QString::fromStdString(sc.name)));
@@ -275,7 +310,8 @@ bool MainWindow::open_scenario(const QString& path) {
 bool MainWindow::open_default_scenario() {
   const QStringList files = scenario_files();
   for (const QString& f : files) {
-    if (QFileInfo(f).fileName() == QLatin1String("C-virtual-feedback-saturation.yaml")) return open_scenario(f);
+    if (QFileInfo(f).fileName() == QLatin1String("C-virtual-feedback-saturation.yaml"))
+      return open_scenario(f);
   }
   return !files.isEmpty() && open_scenario(files.first());
 }
@@ -349,7 +385,9 @@ bool MainWindow::apply_parameters() {
   scenario_ = sc;
   if (remote_changed) scene_->set_scenario(sc, resource_dir_);
   last_error_.clear();
-  params_->show_status(tr("Applied at the tick boundary after t = %1 s.").arg(runner_->sim_time(), 0, 'f', 3), false);
+  params_->show_status(
+      tr("Applied at the tick boundary after t = %1 s.").arg(runner_->sim_time(), 0, 'f', 3),
+      false);
   return true;
 }
 
@@ -373,44 +411,53 @@ void MainWindow::drain() {
     scene_->show_state(last_);
   }
   const Outcome o = runner_->outcome();
-  if ((o == Outcome::kSafetyStop || o == Outcome::kChalkBroken || safety_latched_) && !banner_->isVisible() &&
-      has_scenario_) {
+  if ((o == Outcome::kSafetyStop || o == Outcome::kChalkBroken || safety_latched_) &&
+      !banner_->isVisible() && has_scenario_) {
     safety_latched_ = true;
-    banner_text_->setText(tr("%1 at t = %2 s — the run is stopped. Press Reset to continue.")
-                              .arg(o == Outcome::kChalkBroken ? tr("CHALK BROKEN") : tr("SAFETY STOP"))
-                              .arg(last_.t, 0, 'f', 3));
+    banner_text_->setText(
+        tr("%1 at t = %2 s — the run is stopped. Press Reset to continue.")
+            .arg(o == Outcome::kChalkBroken ? tr("CHALK BROKEN") : tr("SAFETY STOP"))
+            .arg(last_.t, 0, 'f', 3));
     banner_->show();
     pause();
   }
-  if (start_pause_->text() == tr("&Pause") && !runner_->running() && o != Outcome::kRunning) pause();
+  if (start_pause_->text() == tr("&Pause") && !runner_->running() && o != Outcome::kRunning)
+    pause();
   scene_->update();
 }
 
 void MainWindow::update_status() {
   const double total = has_scenario_ ? scenario_.duration : 0.0;
   st_time_->setText(tr("t = %1 / %2 s").arg(runner_->sim_time(), 0, 'f', 2).arg(total, 0, 'f', 0));
-  st_rate_->setText(runner_->running() ? tr("loop %1 Hz").arg(runner_->loop_rate_hz(), 0, 'f', 0) : tr("loop paused"));
+  st_rate_->setText(runner_->running() ? tr("loop %1 Hz").arg(runner_->loop_rate_hz(), 0, 'f', 0)
+                                       : tr("loop paused"));
   st_overruns_->setText(tr("overruns %1 (max late %2 ms)")
                             .arg(runner_->overruns())
                             .arg(runner_->max_lateness_us() / 1000.0, 0, 'f', 2));
-  st_contact_->setText(have_last_ ? tr("contact: %1").arg(QLatin1String(contact_name(last_.contact_state)))
-                                  : tr("contact: —"));
+  st_contact_->setText(have_last_
+                           ? tr("contact: %1").arg(QLatin1String(contact_name(last_.contact_state)))
+                           : tr("contact: —"));
   const Outcome o = runner_->outcome();
   st_safety_->setText(tr("safety: %1").arg(QLatin1String(to_string(o))));
-  st_safety_->setStyleSheet(o == Outcome::kRunning || o == Outcome::kSuccess
-                                ? QString()
-                                : QStringLiteral("color: white; background: #c0141e; font-weight: bold"));
-  st_note_->setText(tr("%1 · 3D %2 fps").arg(QString::fromStdString(runner_->scheduling_note())).arg(scene_->fps(), 0, 'f', 0));
+  st_safety_->setStyleSheet(
+      o == Outcome::kRunning || o == Outcome::kSuccess
+          ? QString()
+          : QStringLiteral("color: white; background: #c0141e; font-weight: bold"));
+  st_note_->setText(tr("%1 · 3D %2 fps")
+                        .arg(QString::fromStdString(runner_->scheduling_note()))
+                        .arg(scene_->fps(), 0, 'f', 0));
 }
 
 void MainWindow::show_plugins_dialog() {
   QDialog dlg(this);
   dlg.setWindowTitle(tr("Plugins"));
   auto* table = new QTableWidget(static_cast<int>(host_.records().size()), 6, &dlg);
-  table->setHorizontalHeaderLabels({tr("id"), tr("version"), tr("kind"), tr("status"), tr("path"), tr("error")});
+  table->setHorizontalHeaderLabels(
+      {tr("id"), tr("version"), tr("kind"), tr("status"), tr("path"), tr("error")});
   int row = 0;
   for (const host::PluginRecord& r : host_.records()) {
-    const QStringList cells{r.id, r.version, r.kind, r.loaded ? tr("loaded") : tr("FAILED"), r.path, r.error};
+    const QStringList cells{r.id,   r.version, r.kind, r.loaded ? tr("loaded") : tr("FAILED"),
+                            r.path, r.error};
     for (int c = 0; c < cells.size(); ++c) {
       auto* item = new QTableWidgetItem(cells[c]);
       if (!r.loaded) item->setForeground(QColor(190, 0, 0));
@@ -423,7 +470,8 @@ void MainWindow::show_plugins_dialog() {
   auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dlg);
   connect(buttons, &QDialogButtonBox::rejected, &dlg, &QDialog::reject);
   auto* layout = new QVBoxLayout(&dlg);
-  layout->addWidget(new QLabel(tr("Search path: %1").arg(host::PluginHost::search_path({}).join(QStringLiteral(", ")))));
+  layout->addWidget(new QLabel(
+      tr("Search path: %1").arg(host::PluginHost::search_path({}).join(QStringLiteral(", ")))));
   layout->addWidget(table);
   layout->addWidget(buttons);
   dlg.resize(900, 400);

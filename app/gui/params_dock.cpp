@@ -46,7 +46,8 @@ QDoubleSpinBox* number_box(const ParamSpec& s) {
 ParamsPanel::ParamsPanel(const BlockRegistry& registry, QWidget* parent)
     : QWidget(parent), registry_(registry) {
   tabs_ = new QTabWidget(this);
-  for (BlockKind k : {BlockKind::kDevice, BlockKind::kController, BlockKind::kFeedback, BlockKind::kRemote}) {
+  for (BlockKind k :
+       {BlockKind::kDevice, BlockKind::kController, BlockKind::kFeedback, BlockKind::kRemote}) {
     Section s;
     s.kind = k;
     auto* page = new QWidget;
@@ -88,10 +89,14 @@ ParamsPanel::ParamsPanel(const BlockRegistry& registry, QWidget* parent)
 
 PluginSection* ParamsPanel::section_of(Scenario& sc, BlockKind kind) const {
   switch (kind) {
-    case BlockKind::kDevice: return &sc.device;
-    case BlockKind::kController: return &sc.controller;
-    case BlockKind::kFeedback: return &sc.feedback;
-    case BlockKind::kRemote: return &sc.remote;
+    case BlockKind::kDevice:
+      return &sc.device;
+    case BlockKind::kController:
+      return &sc.controller;
+    case BlockKind::kFeedback:
+      return &sc.feedback;
+    case BlockKind::kRemote:
+      return &sc.remote;
   }
   return nullptr;
 }
@@ -114,7 +119,8 @@ void ParamsPanel::rebuild(Section& s, const std::string& plugin, const ParamValu
     s.form->addRow(new QLabel(tr("plugin '%1' is not loaded").arg(QString::fromStdString(plugin))));
     return;
   }
-  auto* about = new QLabel(QString::fromStdString(e->info.description + " (v" + e->info.version + ")"));
+  auto* about =
+      new QLabel(QString::fromStdString(e->info.description + " (v" + e->info.version + ")"));
   about->setWordWrap(true);
   s.form->addRow(about);
   const ParamValues defaults = ParamValues::defaults(e->info.params);
@@ -126,8 +132,13 @@ void ParamsPanel::rebuild(Section& s, const std::string& plugin, const ParamValu
     if (spec.type == ParamType::kBool) {
       auto* c = new QCheckBox;
       ed.read = [c] { return ParamValue{ParamType::kBool, {c->isChecked() ? 1.0 : 0.0}, {}}; };
-      ed.write = [c](const ParamValue& v) { c->setChecked(!v.numbers.empty() && v.numbers[0] != 0); };
-      ed.set_text = [c](const QString& t) { c->setChecked(t == QLatin1String("true")); return true; };
+      ed.write = [c](const ParamValue& v) {
+        c->setChecked(!v.numbers.empty() && v.numbers[0] != 0);
+      };
+      ed.set_text = [c](const QString& t) {
+        c->setChecked(t == QLatin1String("true"));
+        return true;
+      };
       w = c;
     } else if (spec.type == ParamType::kInt) {
       auto* b = new QSpinBox;
@@ -135,8 +146,15 @@ void ParamsPanel::rebuild(Section& s, const std::string& plugin, const ParamValu
       b->setKeyboardTracking(false);
       if (!spec.unit.empty()) b->setSuffix(QStringLiteral(" ") + QString::fromStdString(spec.unit));
       ed.read = [b] { return ParamValue{ParamType::kInt, {static_cast<double>(b->value())}, {}}; };
-      ed.write = [b](const ParamValue& v) { if (!v.numbers.empty()) b->setValue(static_cast<int>(v.numbers[0])); };
-      ed.set_text = [b](const QString& t) { bool ok = false; const int x = t.toInt(&ok); if (ok) b->setValue(x); return ok; };
+      ed.write = [b](const ParamValue& v) {
+        if (!v.numbers.empty()) b->setValue(static_cast<int>(v.numbers[0]));
+      };
+      ed.set_text = [b](const QString& t) {
+        bool ok = false;
+        const int x = t.toInt(&ok);
+        if (ok) b->setValue(x);
+        return ok;
+      };
       w = b;
     } else if (n > 0) {
       // scalar, vec3 (three boxes in a row), mat3 (3x3 grid)
@@ -157,14 +175,16 @@ void ParamsPanel::rebuild(Section& s, const std::string& plugin, const ParamValu
         return v;
       };
       ed.write = [boxes](const ParamValue& v) {
-        for (size_t i = 0; i < boxes.size() && i < v.numbers.size(); ++i) boxes[i]->setValue(v.numbers[i]);
+        for (size_t i = 0; i < boxes.size() && i < v.numbers.size(); ++i)
+          boxes[i]->setValue(v.numbers[i]);
       };
       ed.set_text = [boxes](const QString& t) {
         QString s = t;
         s.remove(QLatin1Char('[')).remove(QLatin1Char(']'));
         const QStringList parts = s.split(QLatin1Char(','), Qt::SkipEmptyParts);
         if (parts.size() != static_cast<int>(boxes.size())) return false;
-        for (int i = 0; i < parts.size(); ++i) boxes[static_cast<size_t>(i)]->setValue(parts[i].trimmed().toDouble());
+        for (int i = 0; i < parts.size(); ++i)
+          boxes[static_cast<size_t>(i)]->setValue(parts[i].trimmed().toDouble());
         return true;
       };
       w = holder;
@@ -174,20 +194,28 @@ void ParamsPanel::rebuild(Section& s, const std::string& plugin, const ParamValu
       const ParamType type = spec.type;
       ed.read = [c, type] { return ParamValue{type, {}, c->currentText().toStdString()}; };
       ed.write = [c](const ParamValue& v) { c->setCurrentText(QString::fromStdString(v.text)); };
-      ed.set_text = [c](const QString& t) { c->setCurrentText(t); return c->currentText() == t; };
+      ed.set_text = [c](const QString& t) {
+        c->setCurrentText(t);
+        return c->currentText() == t;
+      };
       w = c;
     } else {
       auto* l = new QLineEdit;
       const ParamType type = spec.type;
       ed.read = [l, type] { return ParamValue{type, {}, l->text().toStdString()}; };
       ed.write = [l](const ParamValue& v) { l->setText(QString::fromStdString(v.text)); };
-      ed.set_text = [l](const QString& t) { l->setText(t); return true; };
+      ed.set_text = [l](const QString& t) {
+        l->setText(t);
+        return true;
+      };
       w = l;
     }
     w->setToolTip(tooltip(spec));
-    ed.write(values && values->contains(spec.name) ? values->get(spec.name) : defaults.get(spec.name));
+    ed.write(values && values->contains(spec.name) ? values->get(spec.name)
+                                                   : defaults.get(spec.name));
     QString label = QString::fromStdString(spec.name);
-    if (!spec.unit.empty() && n != 1) label += QStringLiteral(" (%1)").arg(QString::fromStdString(spec.unit));
+    if (!spec.unit.empty() && n != 1)
+      label += QStringLiteral(" (%1)").arg(QString::fromStdString(spec.unit));
     auto* l = new QLabel(label);
     l->setToolTip(tooltip(spec));
     s.form->addRow(l, w);
@@ -202,7 +230,8 @@ bool ParamsPanel::edited(Scenario& out, QString& error) const {
     const std::string id = s.chooser->currentText().toStdString();
     const BlockRegistry::Entry* e = registry_.find(s.kind, id);
     if (!e) {
-      error = tr("%1: plugin '%2' is not loaded").arg(QLatin1String(to_string(s.kind)), QString::fromStdString(id));
+      error = tr("%1: plugin '%2' is not loaded")
+                  .arg(QLatin1String(to_string(s.kind)), QString::fromStdString(id));
       return false;
     }
     ParamValues values = ParamValues::defaults(e->info.params);
@@ -210,8 +239,9 @@ bool ParamsPanel::edited(Scenario& out, QString& error) const {
       const ParamValue v = ed.read();
       const std::string why = check_value(ed.spec, v);
       if (!why.empty()) {
-        error = QStringLiteral("%1.%2: %3").arg(QLatin1String(to_string(s.kind)),
-                                                QString::fromStdString(ed.spec.name), QString::fromStdString(why));
+        error = QStringLiteral("%1.%2: %3")
+                    .arg(QLatin1String(to_string(s.kind)), QString::fromStdString(ed.spec.name),
+                         QString::fromStdString(why));
         return false;
       }
       values.set(ed.spec.name, v);

@@ -1,5 +1,7 @@
 #include "plot_dock.h"
 
+#include <qcustomplot.h>
+
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
@@ -7,7 +9,6 @@
 #include <QPushButton>
 #include <QTextStream>
 #include <QVBoxLayout>
-#include <qcustomplot.h>
 
 namespace teleop::gui {
 
@@ -17,7 +18,7 @@ constexpr double kWindow = 10.0;  // s
 QCPGraph* line(QCustomPlot* p, const QString& name, const QColor& c, QCPAxis* y = nullptr) {
   QCPGraph* g = p->addGraph(p->xAxis, y ? y : p->yAxis);
   g->setName(name);
-  g->setPen(QPen(c, 1.6));
+  g->setPen(QPen(c, 0));  // cosmetic 1 px pen: wide pens are slow in the raster engine
   g->setAdaptiveSampling(true);
   return g;
 }
@@ -42,6 +43,7 @@ void style_plot(QCustomPlot* p, const QString& ylabel) {
   p->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
   p->axisRect()->setRangeZoom(Qt::Vertical | Qt::Horizontal);
   p->setNoAntialiasingOnDrag(true);
+  p->setNotAntialiasedElements(QCP::aePlottables);
   p->setMinimumHeight(150);
 }
 }  // namespace
@@ -70,8 +72,8 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   auto* png = new QPushButton(tr("Export PNG…"), this);
   auto* csv = new QPushButton(tr("Export CSV…"), this);
   connect(png, &QPushButton::clicked, this, [this] {
-    const QString f = QFileDialog::getSaveFileName(this, tr("Export plots"), QStringLiteral("plots.png"),
-                                                   tr("PNG images (*.png)"));
+    const QString f = QFileDialog::getSaveFileName(
+        this, tr("Export plots"), QStringLiteral("plots.png"), tr("PNG images (*.png)"));
     if (!f.isEmpty()) export_png(f);
   });
   connect(csv, &QPushButton::clicked, this, [this] {
@@ -89,7 +91,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   layout->addLayout(buttons);
   layout->addWidget(force_, 3);
   layout->addWidget(pos_, 2);
-  configure(2, -7.25, -12.16);
+  configure(2, {0, 0, 1}, {0, 0, 0}, {0, 0, 1}, -7.25, -12.16);
 }
 
 void PlotPanel::apply_band(double mean, double peak) {
@@ -119,22 +121,38 @@ void PlotPanel::apply_band(double mean, double peak) {
   }
 }
 
-void PlotPanel::configure(int axis, double mean, double peak) {
+double PlotPanel::along(const V3& p) const {
+  return (p[0] - point_[0]) * normal_[0] + (p[1] - point_[1]) * normal_[1] +
+         (p[2] - point_[2]) * normal_[2];
+}
+
+double PlotPanel::device_force(const V3& f) const {
+  return f[0] * device_normal_[0] + f[1] * device_normal_[1] + f[2] * device_normal_[2];
+}
+
+void PlotPanel::configure(int axis, const V3& normal, const V3& point, const V3& device_normal,
+                          double mean, double peak) {
   axis_ = std::clamp(axis, 0, 2);
+  normal_ = normal;
+  point_ = point;
+  device_normal_ = device_normal;
   const char* n = axis_ == 0 ? "x" : axis_ == 1 ? "y" : "z";
-  f_contact_->setName(QStringLiteral("contact f_ee %1").arg(QLatin1String(n)));
-  f_device_->setName(QStringLiteral("rendered f_h %1").arg(QLatin1String(n)));
-  p_h_->setName(QStringLiteral("p_h %1").arg(QLatin1String(n)));
-  p_d_->setName(QStringLiteral("p_d %1").arg(QLatin1String(n)));
-  p_c_->setName(QStringLiteral("p_c %1").arg(QLatin1String(n)));
+  f_contact_->setName(QStringLiteral("contact f_ee %1 (board normal)").arg(QLatin1String(n)));
+  f_device_->setName(QStringLiteral("rendered f_h along the normal"));
+  p_h_->setName(QStringLiteral("p_h"));
+  p_d_->setName(QStringLiteral("p_d"));
+  p_c_->setName(QStringLiteral("p_c"));
+  pos_->yAxis->setLabel(QStringLiteral("distance from board (m)"));
   apply_band(mean, peak);
   clear();
 }
 
 void PlotPanel::clear() {
-  for (QCPGraph* g : {f_contact_, f_device_, sat_force_, sat_pos_, p_h_, p_d_, p_c_}) g->data()->clear();
+  for (QCPGraph* g : {f_contact_, f_device_, sat_force_, sat_pos_, p_h_, p_d_, p_c_})
+    g->data()->clear();
   history_.clear();
   last_t_ = 0.0;
+  last_sat_ = 0.0;
   force_->xAxis->setRange(0, kWindow);
   pos_->xAxis->setRange(0, kWindow);
   dirty_ = true;
@@ -147,14 +165,17 @@ void PlotPanel::add(const TickRecord& r) {
   last_t_ = r.t;
   if (r.tick % 2 != 0) return;  // 500 Hz is plenty for a ~1000 px wide plot
   const auto a = static_cast<size_t>(axis_);
-  const double sat = r.sat[a] ? 1.0 : 0.0;
+  const double sat = (r.sat[0] || r.sat[1] || r.sat[2]) ? 1.0 : 0.0;
   f_contact_->addData(r.t, r.f_ee[a]);
-  f_device_->addData(r.t, r.f_h[a]);
-  sat_force_->addData(r.t, sat);
-  sat_pos_->addData(r.t, sat);
-  p_h_->addData(r.t, r.p_h[a]);
-  p_d_->addData(r.t, r.p_d[a]);
-  p_c_->addData(r.t, r.p_c[a]);
+  f_device_->addData(r.t, device_force(r.f_h));
+  if (sat != last_sat_ || sat_force_->data()->isEmpty()) {  // step graph: transitions only
+    sat_force_->addData(r.t, sat);
+    sat_pos_->addData(r.t, sat);
+    last_sat_ = sat;
+  }
+  p_h_->addData(r.t, along(r.p_h));
+  p_d_->addData(r.t, along(r.p_d));
+  p_c_->addData(r.t, along(r.p_c));
   dirty_ = true;
 }
 
@@ -171,6 +192,10 @@ void PlotPanel::refresh() {
   const double t0 = std::max(0.0, last_t_ - kWindow);
   for (QCPGraph* g : {f_contact_, f_device_, sat_force_, sat_pos_, p_h_, p_d_, p_c_}) {
     g->data()->removeBefore(t0 - 0.5);
+  }
+  if (!sat_force_->data()->isEmpty()) {  // extend the current saturation state to now
+    sat_force_->addData(last_t_, last_sat_);
+    sat_pos_->addData(last_t_, last_sat_);
   }
   force_->xAxis->setRange(t0, t0 + kWindow);
   pos_->xAxis->setRange(t0, t0 + kWindow);
@@ -205,12 +230,12 @@ bool PlotPanel::export_csv(const QString& path) const {
   QTextStream out(&f);
   const QCPRange range = force_->xAxis->range();
   const auto a = static_cast<size_t>(axis_);
-  out << "t,f_ee_n,f_h_n,p_h_n,p_d_n,p_c_n,saturated,contact_state\n";
+  out << "t,f_ee_axis,f_h_normal,p_h_dist,p_d_dist,p_c_dist,saturated,contact_state\n";
   for (const TickRecord& r : history_) {
     if (r.t < range.lower || r.t > range.upper) continue;
-    out << QString::number(r.t, 'f', 4) << ',' << r.f_ee[a] << ',' << r.f_h[a] << ',' << r.p_h[a]
-        << ',' << r.p_d[a] << ',' << r.p_c[a] << ',' << int(r.sat[a]) << ','
-        << int(r.contact_state) << '\n';
+    out << QString::number(r.t, 'f', 4) << ',' << r.f_ee[a] << ',' << device_force(r.f_h) << ','
+        << along(r.p_h) << ',' << along(r.p_d) << ',' << along(r.p_c) << ','
+        << int(r.sat[0] || r.sat[1] || r.sat[2]) << ',' << int(r.contact_state) << '\n';
   }
   return f.error() == QFile::NoError;
 }

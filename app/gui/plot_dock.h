@@ -19,8 +19,11 @@ class PlotPanel : public QWidget {
  public:
   explicit PlotPanel(QWidget* parent = nullptr);
 
-  /// Sets the normal axis (0 x, 1 y, 2 z) and the freehand reference figures (N).
-  void configure(int axis, double human_mean, double human_peak);
+  /// Sets the contact-force axis of f_ee (0 x, 1 y, 2 z, the scenario's metrics.axis), the board
+  /// normal and point in R_b (positions are plotted as signed distance from the board), the same
+  /// normal in the device frame (for f_h) and the freehand reference figures (N).
+  void configure(int axis, const V3& normal, const V3& point, const V3& device_normal,
+                 double human_mean, double human_peak);
   /// Removes all data.
   void clear();
   /// Appends one record (cheap; decimated to 500 Hz for drawing).
@@ -52,9 +55,13 @@ class PlotPanel : public QWidget {
   QPushButton* pause_;
   std::deque<TickRecord> history_;  // last ~10 s at full rate, for CSV
   int axis_ = 2;
+  V3 normal_{0, 0, 1}, point_{0, 0, 0}, device_normal_{0, 0, 1};
+  double along(const V3& p) const;
+  double device_force(const V3& f) const;
   bool paused_ = false;
   bool dirty_ = false;
   double last_t_ = 0.0;
+  double last_sat_ = 0.0;
   double replot_ms_ = 0.0;
   void apply_band(double mean, double peak);
 };

@@ -8,6 +8,7 @@
 #include <osg/BlendFunc>
 #include <osg/Depth>
 #include <osg/Geode>
+#include <osg/LightModel>
 #include <osg/LineWidth>
 #include <osg/Material>
 #include <osg/ShapeDrawable>
@@ -74,10 +75,14 @@ void board_axes(const osg::Vec3d& n, osg::Vec3d& x, osg::Vec3d& y) {
 
 osg::Vec4 contact_colour(std::uint8_t state) {
   switch (static_cast<ContactState>(state)) {
-    case ContactState::kCollision: return {1.0f, 0.8f, 0.1f, 1.f};
-    case ContactState::kPenetration: return {0.2f, 0.85f, 0.3f, 1.f};
-    case ContactState::kSaturation: return {0.95f, 0.2f, 0.15f, 1.f};
-    default: return {0.35f, 0.55f, 0.95f, 1.f};
+    case ContactState::kCollision:
+      return {1.0f, 0.8f, 0.1f, 1.f};
+    case ContactState::kPenetration:
+      return {0.2f, 0.85f, 0.3f, 1.f};
+    case ContactState::kSaturation:
+      return {0.95f, 0.2f, 0.15f, 1.f};
+    default:
+      return {0.35f, 0.55f, 0.95f, 1.f};
   }
 }
 
@@ -87,6 +92,10 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
   setFocusPolicy(Qt::StrongFocus);
   setMinimumSize(320, 240);
   root_ = new osg::Group;
+  auto* lm = new osg::LightModel;  // brighter ambient and two-sided lighting: no black faces
+  lm->setAmbientIntensity(osg::Vec4(0.45f, 0.45f, 0.48f, 1.f));
+  lm->setTwoSided(true);
+  root_->getOrCreateStateSet()->setAttributeAndModes(lm);
   dynamic_ = new osg::Group;
   root_->addChild(dynamic_);
   build_static();
@@ -152,8 +161,8 @@ void SceneView::set_scenario(const Scenario& sc, const QString& resource_dir) {
                 board_point_.z(), 1);
   board_->setMatrix(m);
   board_->removeChildren(0, board_->getNumChildren());
-  board_->addChild(shape(new osg::Box(osg::Vec3(0, 0, -0.01f), 1.2f, 0.9f, 0.02f),
-                         {0.12f, 0.27f, 0.2f, 1.f}));
+  board_->addChild(
+      shape(new osg::Box(osg::Vec3(0, 0, -0.01f), 1.2f, 0.9f, 0.02f), {0.12f, 0.27f, 0.2f, 1.f}));
   board_->addChild(shape(new osg::Box(osg::Vec3(0, 0, -0.012f), 1.26f, 0.96f, 0.018f),
                          {0.45f, 0.3f, 0.15f, 1.f}));  // frame
 
@@ -175,10 +184,10 @@ void SceneView::set_scenario(const Scenario& sc, const QString& resource_dir) {
   if (!arm_) {
     // Point tool: a holder cylinder above the tip along the board normal.
     auto holder = new osg::MatrixTransform;
-    holder->addChild(shape(new osg::Cylinder(osg::Vec3(0, 0, 0.06f), 0.006f, 0.1f),
-                           {0.85f, 0.85f, 0.8f, 1.f}));
-    holder->addChild(shape(new osg::Cylinder(osg::Vec3(0, 0, 0.16f), 0.015f, 0.1f),
-                           {0.3f, 0.3f, 0.35f, 1.f}));
+    holder->addChild(
+        shape(new osg::Cylinder(osg::Vec3(0, 0, 0.06f), 0.006f, 0.1f), {0.85f, 0.85f, 0.8f, 1.f}));
+    holder->addChild(
+        shape(new osg::Cylinder(osg::Vec3(0, 0, 0.16f), 0.015f, 0.1f), {0.3f, 0.3f, 0.35f, 1.f}));
     holder->setName("holder");
     dynamic_->addChild(holder);
   }
@@ -206,11 +215,13 @@ void SceneView::add_record(const TickRecord& r) {
   p = p - board_normal_ * ((p - board_point_) * board_normal_) + board_normal_ * 0.0005;
   if (!trace_break_ && (p - last_trace_).length() < 0.0005) return;
   if (trace_break_) {
-    trace_->addPrimitiveSet(new osg::DrawArrays(GL_LINE_STRIP, static_cast<GLint>(trace_points_->size()), 0));
+    trace_->addPrimitiveSet(
+        new osg::DrawArrays(GL_LINE_STRIP, static_cast<GLint>(trace_points_->size()), 0));
     trace_break_ = false;
   }
   trace_points_->push_back(p);
-  auto* strip = static_cast<osg::DrawArrays*>(trace_->getPrimitiveSet(trace_->getNumPrimitiveSets() - 1));
+  auto* strip =
+      static_cast<osg::DrawArrays*>(trace_->getPrimitiveSet(trace_->getNumPrimitiveSets() - 1));
   strip->setCount(strip->getCount() + 1);
   strip->dirty();
   trace_points_->dirty();
@@ -241,7 +252,8 @@ void SceneView::show_state(const TickRecord& r) {
     const double len = std::min(0.3, 0.01 * mag);  // 1 cm per newton, at most 30 cm
     arrow_->setNodeMask(~0u);
     arrow_->setMatrix(osg::Matrix::scale(len * 0.5, len * 0.5, len) *
-                      osg::Matrix::rotate(osg::Vec3d(0, 0, 1), f / mag) * osg::Matrix::translate(tip));
+                      osg::Matrix::rotate(osg::Vec3d(0, 0, 1), f / mag) *
+                      osg::Matrix::translate(tip));
   } else {
     arrow_->setNodeMask(0);
   }
@@ -252,13 +264,13 @@ void SceneView::set_camera(CameraPreset preset) {
   board_axes(board_normal_, bx, by);
   osg::Vec3d eye, center = board_point_, up = by;
   switch (preset) {
-    case CameraPreset::kFront:
-      center = board_point_ + board_normal_ * 0.1;
-      eye = board_point_ + board_normal_ * 1.4 + by * 0.35 + bx * 0.25;
+    case CameraPreset::kFront:  // from behind the robot, looking at the board
+      center = board_point_ + board_normal_ * 0.25;
+      eye = board_point_ + board_normal_ * 1.9 + by * 0.55 + bx * 0.7;
       break;
     case CameraPreset::kSide:
-      center = board_point_ + board_normal_ * 0.15;
-      eye = center + bx * 1.3 + board_normal_ * 0.3 + by * 0.2;
+      center = board_point_ + board_normal_ * 0.3;
+      eye = center + bx * 1.8 + board_normal_ * 0.2 + by * 0.35;
       break;
     case CameraPreset::kTool:
       center = last_tip_;
@@ -282,7 +294,8 @@ void SceneView::initializeGL() {
   viewer_->setThreadingModel(osgViewer::Viewer::SingleThreaded);
   osg::Camera* cam = viewer_->getCamera();
   cam->setClearColor(osg::Vec4(0.16f, 0.17f, 0.2f, 1.f));
-  cam->setProjectionMatrixAsPerspective(40.0, static_cast<double>(width()) / std::max(1, height()), 0.01, 50.0);
+  cam->setProjectionMatrixAsPerspective(40.0, static_cast<double>(width()) / std::max(1, height()),
+                                        0.01, 50.0);
   viewer_->setCameraManipulator(new osgGA::TrackballManipulator);
   viewer_->setSceneData(root_);
   viewer_->realize();
@@ -295,7 +308,8 @@ void SceneView::resizeGL(int w, int h) {
   window_->resized(0, 0, pw, ph);
   events()->windowResize(0, 0, pw, ph);
   viewer_->getCamera()->setViewport(0, 0, pw, ph);
-  viewer_->getCamera()->setProjectionMatrixAsPerspective(40.0, static_cast<double>(pw) / std::max(1, ph), 0.01, 50.0);
+  viewer_->getCamera()->setProjectionMatrixAsPerspective(
+      40.0, static_cast<double>(pw) / std::max(1, ph), 0.01, 50.0);
 }
 
 void SceneView::paintGL() {
@@ -317,11 +331,13 @@ int osg_button(Qt::MouseButton b) {
 }  // namespace
 
 void SceneView::mousePressEvent(QMouseEvent* e) {
-  events()->mouseButtonPress(e->position().x() * dpr_, e->position().y() * dpr_, osg_button(e->button()));
+  events()->mouseButtonPress(e->position().x() * dpr_, e->position().y() * dpr_,
+                             osg_button(e->button()));
   update();
 }
 void SceneView::mouseReleaseEvent(QMouseEvent* e) {
-  events()->mouseButtonRelease(e->position().x() * dpr_, e->position().y() * dpr_, osg_button(e->button()));
+  events()->mouseButtonRelease(e->position().x() * dpr_, e->position().y() * dpr_,
+                               osg_button(e->button()));
   update();
 }
 void SceneView::mouseMoveEvent(QMouseEvent* e) {
@@ -330,7 +346,7 @@ void SceneView::mouseMoveEvent(QMouseEvent* e) {
 }
 void SceneView::wheelEvent(QWheelEvent* e) {
   events()->mouseScroll(e->angleDelta().y() > 0 ? osgGA::GUIEventAdapter::SCROLL_UP
-                                                 : osgGA::GUIEventAdapter::SCROLL_DOWN);
+                                                : osgGA::GUIEventAdapter::SCROLL_DOWN);
   update();
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 /// \file The 3D view of the remote scene: OpenSceneGraph rendered in a QOpenGLWidget
 /// (compatibility profile, embedded graphics window, default FBO set in every paintGL).
-#include <QOpenGLWidget>
 #include <QElapsedTimer>
+#include <QOpenGLWidget>
 #include <memory>
 #include <osg/Geometry>
 #include <osg/Material>

@@ -2,6 +2,8 @@
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
 
 #include <assimp/Importer.hpp>
 #include <filesystem>
@@ -10,8 +12,6 @@
 #include <osg/Geometry>
 #include <osg/Material>
 #include <stdexcept>
-#include <urdf_model/model.h>
-#include <urdf_parser/urdf_parser.h>
 
 namespace teleop::gui {
 
@@ -24,7 +24,8 @@ osg::Matrix to_osg(const aiMatrix4x4& m) {
 }
 
 osg::ref_ptr<osg::Node> convert(const aiScene* scene, const aiNode* node) {
-  auto xf = osg::ref_ptr<osg::MatrixTransform>(new osg::MatrixTransform(to_osg(node->mTransformation)));
+  auto xf =
+      osg::ref_ptr<osg::MatrixTransform>(new osg::MatrixTransform(to_osg(node->mTransformation)));
   if (node->mNumMeshes > 0) {
     auto geode = osg::ref_ptr<osg::Geode>(new osg::Geode);
     for (unsigned i = 0; i < node->mNumMeshes; ++i) {
@@ -50,7 +51,8 @@ osg::ref_ptr<osg::Node> convert(const aiScene* scene, const aiNode* node) {
     }
     xf->addChild(geode);
   }
-  for (unsigned c = 0; c < node->mNumChildren; ++c) xf->addChild(convert(scene, node->mChildren[c]));
+  for (unsigned c = 0; c < node->mNumChildren; ++c)
+    xf->addChild(convert(scene, node->mChildren[c]));
   return xf;
 }
 
@@ -64,9 +66,9 @@ osg::Matrix pose_matrix(const urdf::Pose& p) {
 osg::ref_ptr<osg::Node> load_mesh(const std::string& path, std::string* error) {
   Assimp::Importer importer;
   // STL files may carry zero normals: drop them and generate smooth ones.
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_DropNormals |
-                aiProcess_GenSmoothNormals);
+  const aiScene* scene =
+      importer.ReadFile(path, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                  aiProcess_DropNormals | aiProcess_GenSmoothNormals);
   if (!scene || !scene->mRootNode) {
     if (error) *error = importer.GetErrorString();
     return nullptr;
@@ -94,7 +96,8 @@ UrdfModel::UrdfModel(const std::string& urdf_path) : root_(new osg::Group) {
           const auto* mesh = static_cast<const urdf::Mesh*>(vis->geometry.get());
           std::string file = mesh->filename;
           if (file.rfind("file://", 0) == 0) file = file.substr(7);
-          const std::filesystem::path p = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : dir / file;
+          const std::filesystem::path p =
+              std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : dir / file;
           std::string err;
           osg::ref_ptr<osg::Node> node = load_mesh(p.string(), &err);
           if (!node) throw std::runtime_error("cannot load mesh " + p.string() + ": " + err);
@@ -104,7 +107,8 @@ UrdfModel::UrdfModel(const std::string& urdf_path) : root_(new osg::Group) {
           parent->addChild(xf);
         }
         for (const auto& joint : link->child_joints) {
-          auto origin = new osg::MatrixTransform(pose_matrix(joint->parent_to_joint_origin_transform));
+          auto origin =
+              new osg::MatrixTransform(pose_matrix(joint->parent_to_joint_origin_transform));
           parent->addChild(origin);
           osg::Group* next = origin;
           if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::CONTINUOUS ||

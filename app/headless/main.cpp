@@ -31,7 +31,8 @@ int run_gui(int argc, char** argv) {
   if (!std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) return -1;
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  const std::string lib = (exe.parent_path() / ".." / TELEOP_GUI_LIBDIR / "libteleop-gui.so").string();
+  const std::string lib =
+      (exe.parent_path() / ".." / TELEOP_GUI_LIBDIR / "libteleop-gui.so").string();
   void* handle = dlopen(lib.c_str(), RTLD_NOW | RTLD_LOCAL);
   using Entry = int (*)(int, char**);
   const auto entry = handle ? reinterpret_cast<Entry>(dlsym(handle, "teleop_gui_main")) : nullptr;

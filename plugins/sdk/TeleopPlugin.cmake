@@ -9,6 +9,7 @@
 # Q_PLUGIN_METADATA(FILE "<target>.json") embeds it.
 function(teleop_add_plugin target)
   cmake_parse_arguments(P "" "LIBRARY;INFO_HEADER;INFO_FUNCTION" "SOURCES" ${ARGN})
+  file(RELATIVE_PATH to_libdir /${TELEOP_PLUGIN_SUBDIR} /${CMAKE_INSTALL_LIBDIR})
   set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/metadata)
   set(json ${gen_dir}/${target}.json)
   set(TELEOP_INFO_HEADER ${P_INFO_HEADER})
@@ -30,7 +31,10 @@ function(teleop_add_plugin target)
     AUTOMOC ON
     AUTOGEN_TARGET_DEPENDS ${json}
     PREFIX ""
-    LIBRARY_OUTPUT_DIRECTORY ${TELEOP_PLUGIN_OUTPUT_DIR})
+    LIBRARY_OUTPUT_DIRECTORY ${TELEOP_PLUGIN_OUTPUT_DIR}
+    # Installed plugins live in lib/teleop-console/plugins: reach the project's shared
+    # libraries in lib/ relative to the plugin, so an unpacked tree works anywhere.
+    INSTALL_RPATH "$ORIGIN/${to_libdir}")
   target_link_libraries(${target} PRIVATE teleop_plugin_sdk ${P_LIBRARY})
   install(TARGETS ${target} LIBRARY DESTINATION ${TELEOP_PLUGIN_SUBDIR})
 endfunction()

@@ -37,8 +37,8 @@ QString resolve_scenario(const QString& arg) {
       if (QFileInfo(candidate).isFile()) return candidate;
     }
   }
-  throw std::runtime_error(("scenario '" + arg + "' not found: not a file, and not in " +
-                            dirs.join(QStringLiteral(" or ")))
+  throw std::runtime_error(("scenario '" + arg + "': no such file, and no " + names.last() +
+                            " in " + dirs.join(QStringLiteral(" or ")))
                                .toStdString());
 }
 

@@ -170,12 +170,22 @@ void HandOperator::step(const Vec3& f_ext) noexcept {
                            p_.press.max_push);
   f_hand_ += tremor;
 
-  Vec3 f_total = f_hand_;
-  if (f_ext.allFinite()) f_total += f_ext;
+  last_f_ext_ = f_ext.allFinite() ? f_ext : Vec3::Zero();
+  const Vec3 f_total = f_hand_ + last_f_ext_;
   v_ += (f_total / mass_) * dt_;
   x_ += v_ * dt_;
   t_ += dt_;
   phase_t_ += dt_;
+}
+
+void HandOperator::amend_last_force(const Vec3& f_ext) noexcept {
+  const Vec3 f = f_ext.allFinite() ? f_ext : Vec3::Zero();
+  const Vec3 dv = ((f - last_f_ext_) / mass_) * dt_;
+  v_ += dv;
+  x_ += dv * dt_;
+  last_f_ext_ = f;
+  const std::size_t n = felt_ring_.size();
+  felt_ring_[(ring_pos_ + n - 1) % n] = f.z();
 }
 
 }  // namespace teleop::op

@@ -14,6 +14,11 @@ ParamTable operator_param_table() {
   const auto& s = d.spread;
   const auto& v = d.device;
   return {
+      string_param("mode", "device", {"device", "freehand"},
+                   "device: the hand holds the stylus of the haptic device model and aims for "
+                   "press.target_force_device; freehand: a pen on a force-sensed board, device "
+                   "model off (no force limit, encoder, end stops, apparent mass), aims for "
+                   "press.target_force"),
       string_param("text", w.text, {}, "Text to write, as single-stroke Hershey glyphs"),
       string_param("font", w.font, {"futural", "rowmans", "scripts", "cursive"},
                    "Single-stroke Hershey font (hershey-fonts-data)"),
@@ -90,6 +95,7 @@ OperatorParams parse_operator_params(const ParamValues& values) {
     if (!err.empty()) throw ConfigError("parameter '" + spec.name + "': " + err);
   }
   OperatorParams o;
+  o.freehand = values.text("mode") == "freehand";
   auto& w = o.writing;
   w.text = values.text("text");
   w.font = values.text("font");
@@ -146,6 +152,19 @@ OperatorParams parse_operator_params(const ParamValues& values) {
     throw ConfigError("parameter 'press.target_force_device' must not exceed 'press.max_push'");
   }
   return o;
+}
+
+DeviceParams no_device_model(double control_rate_hz) noexcept {
+  DeviceParams v;
+  v.workspace = Vec3::Constant(1e6);  // no end stops
+  v.workspace_center = Vec3::Zero();
+  v.peak_force = v.continuous_force = 1e9;  // no force clamp (the Device interface's "none")
+  v.thermal_time_constant = 0.0;
+  v.resolution = 0.0;        // exact position
+  v.rate = control_rate_hz;  // sampled every tick
+  v.apparent_mass = 0.0;
+  v.stop_stiffness = 0.0;
+  return v;
 }
 
 namespace {

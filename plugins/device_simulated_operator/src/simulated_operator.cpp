@@ -27,10 +27,12 @@ std::unique_ptr<Device> create_device(const ParamValues& values, const BlockCont
 
 SimulatedOperatorDevice::SimulatedOperatorDevice(const OperatorParams& p, const TrialDraw& d,
                                                  TextLayout layout, int rate_hz)
-    : device_(p.device, 1.0 / rate_hz),
-      hand_(p, d, std::move(layout), p.device.apparent_mass, d.target_force_device, 1.0 / rate_hz),
+    : device_(p.freehand ? no_device_model(rate_hz) : p.device, 1.0 / rate_hz),
+      hand_(p, d, std::move(layout), device_.params().apparent_mass,
+            p.freehand ? d.target_force : d.target_force_device, 1.0 / rate_hz),
       dt_(1.0 / rate_hz),
-      sample_every_(std::max<std::int64_t>(1, std::llround(rate_hz / p.device.rate))) {
+      sample_every_(std::max<std::int64_t>(1, std::llround(rate_hz / device_.params().rate))),
+      freehand_(p.freehand) {
   held_.stylus.p = device_.quantize(hand_.position());
   held_.valid = true;
 }
@@ -41,6 +43,7 @@ void SimulatedOperatorDevice::read(std::int64_t tick, DeviceSample& out) noexcep
   for (; steps > 0; --steps) {
     const Vec3 f_ext = rendered_ + device_.end_stop_force(hand_.position(), hand_.velocity());
     hand_.step(f_ext);
+    stepped_ = true;
   }
   last_tick_ = tick;
   if (tick % sample_every_ == 0) {
@@ -55,6 +58,12 @@ void SimulatedOperatorDevice::read(std::int64_t tick, DeviceSample& out) noexcep
 
 void SimulatedOperatorDevice::write(const Vec3& force) noexcept {
   rendered_ = device_.render(force);
+  // Freehand: the pen is rigidly on the board, and this force is the board's reaction to the
+  // position read() reported one tick ago. Apply it to the step read() just took instead of the
+  // older force, so the hand-board loop matches run_freehand() (one semi-implicit Euler step per
+  // tick, force at the current position) up to O((w dt)^2). The next read() predicts with it.
+  if (freehand_ && stepped_) hand_.amend_last_force(rendered_);
+  stepped_ = false;
 }
 
 }  // namespace teleop::op

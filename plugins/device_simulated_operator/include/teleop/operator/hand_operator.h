@@ -40,6 +40,11 @@ class HandOperator {
   /// Advances by dt with `f_ext` the force the environment applies to the stylus (H_b, N); it
   /// pushes the hand and its +z component is what the operator feels (after the delay).
   void step(const Vec3& f_ext) noexcept;
+  /// Late-force correction of the last step(): re-applies that step's integration with `f_ext`
+  /// in place of the force it was given (only the external-force term changes: dv = df/M dt,
+  /// dx = dv dt; the felt-force sample of that step is replaced too). Used by the freehand mode
+  /// of the device, whose board force arrives one control tick late (docs/operator.md).
+  void amend_last_force(const Vec3& f_ext) noexcept;
 
   const Vec3& position() const noexcept { return x_; }         ///< stylus tip in H_b (m)
   const Vec3& velocity() const noexcept { return v_; }         ///< m/s
@@ -75,7 +80,8 @@ class HandOperator {
   std::size_t ring_pos_ = 0;
 
   Vec3 x_, v_, f_hand_ = Vec3::Zero();
-  Vec2 r_, rd_;  ///< smoothed intended board-plane point and its rate
+  Vec3 last_f_ext_ = Vec3::Zero();  ///< external force applied by the last step()
+  Vec2 r_, rd_;                     ///< smoothed intended board-plane point and its rate
   Vec2 travel_from_, travel_to_;
   double z_eq_;       ///< intended (equilibrium) normal position
   double z_surface_;  ///< where the operator felt the surface last

@@ -69,6 +69,9 @@ struct DeviceParams {
 
 /// Everything the operator and device need.
 struct OperatorParams {
+  /// `mode: freehand`: the stylus is a pen on a force-sensed board, not a haptic device. The
+  /// device model is off (see no_device_model()) and the operator aims for press.target_force.
+  bool freehand = false;
   HandParams hand;
   WritingParams writing;
   PressParams press;
@@ -93,6 +96,10 @@ ParamTable operator_param_table();
 
 /// Reads and cross-validates values; throws ConfigError naming the offending key.
 OperatorParams parse_operator_params(const ParamValues& values);
+
+/// The "device" of freehand mode: no force clamp, thermal limit, encoder quantisation,
+/// sample-and-hold, apparent mass or end stops (the hand holds a pen, the board senses the force).
+DeviceParams no_device_model(double control_rate_hz) noexcept;
 
 /// Deterministic per-trial draw from `seed`.
 TrialDraw draw_trial(const OperatorParams& p, std::uint64_t seed) noexcept;

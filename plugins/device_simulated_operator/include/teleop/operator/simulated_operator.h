@@ -19,7 +19,11 @@ std::unique_ptr<Device> create_device(const ParamValues& values, const BlockCont
 
 /// Device implementation. Each tick: read() advances the hand + stylus by one control period with
 /// the force rendered at the previous write(), then samples the encoders (at device.rate, held in
-/// between); write() clamps the commanded force as the hardware would.
+/// between); write() clamps the commanded force as the hardware would. With p.freehand the device
+/// model is replaced by no_device_model() (a pen on a force-sensed board: nothing clamped,
+/// quantised or held, force_limit() = 1e9) and the operator aims for the freehand target force;
+/// write() then also amends the step read() just integrated with the force it brings (the board
+/// reaction of the pen position, delivered one tick late by the engine), see docs/operator.md.
 class SimulatedOperatorDevice final : public Device {
  public:
   SimulatedOperatorDevice(const OperatorParams& p, const TrialDraw& d, TextLayout layout,
@@ -41,6 +45,8 @@ class SimulatedOperatorDevice final : public Device {
   double dt_;
   std::int64_t last_tick_ = -1;
   std::int64_t sample_every_ = 1;  ///< control ticks per device sample
+  bool freehand_ = false;          ///< late-force correction of the last step (freehand mode)
+  bool stepped_ = false;           ///< read() integrated a step since the last write()
   Vec3 rendered_ = Vec3::Zero();
   DeviceSample held_;
 };

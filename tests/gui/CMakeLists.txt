@@ -1,0 +1,22 @@
+# GUI tests (Qt Test) under Xvfb: QOpenGLWidget needs a real X server (not the offscreen QPA).
+if(NOT TARGET teleop-gui)
+  message(STATUS "tests/gui skipped: teleop-gui is not built")
+  return()
+endif()
+find_package(Qt6 COMPONENTS Test)
+if(NOT Qt6Test_FOUND)
+  message(STATUS "tests/gui skipped: Qt6 Test not found")
+  return()
+endif()
+set(CMAKE_AUTOMOC ON)
+add_executable(test_gui test_gui.cpp)
+target_link_libraries(test_gui PRIVATE teleop-gui Qt6::Test)
+find_program(XVFB_RUN xvfb-run)
+if(NOT XVFB_RUN)
+  message(STATUS "tests/gui: xvfb-run not found, GUI test not registered")
+  return()
+endif()
+add_test(NAME gui.MainWindow
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_gui>)
+set_tests_properties(gui.MainWindow PROPERTIES TIMEOUT 180 LABELS gui
+  ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-config")

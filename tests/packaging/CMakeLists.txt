@@ -1,0 +1,5 @@
+# The packages as a user gets them: cpack DEB + TGZ, installed runs from the extracted .deb and
+# the unpacked tarball, desktop/AppStream validation, lintian (packaging/test-package.sh).
+add_test(NAME package
+  COMMAND ${PROJECT_SOURCE_DIR}/packaging/test-package.sh ${PROJECT_BINARY_DIR})
+set_tests_properties(package PROPERTIES LABELS package TIMEOUT 300 RUN_SERIAL ON)
