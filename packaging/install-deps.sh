@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libyaml-cpp-dev
   # Qt 6 (plugin SDK on QtCore; GUI on Widgets and OpenGLWidgets) and plots
   qt6-base-dev qt6-base-dev-tools libqt6opengl6-dev libqt6openglwidgets6 qt6-svg-dev
+  qt6-qpa-plugins libgl1-mesa-dri libglx-mesa0
   libqcustomplot-dev libqcustomplot2.1-qt6 libgl-dev
   # remote scene, 3D view, robot description
   libsimbody-dev libopenscenegraph-dev libassimp-dev liburdfdom-dev
