@@ -1,5 +1,7 @@
 #include "main_window.h"
 
+#include "teleop/host/scenario_paths.h"
+
 #include <QAction>
 #include <QApplication>
 #include <QDialog>
@@ -309,9 +311,10 @@ bool MainWindow::open_scenario(const QString& path) {
 
 bool MainWindow::open_default_scenario() {
   const QStringList files = scenario_files();
-  for (const QString& f : files) {
-    if (QFileInfo(f).fileName() == QLatin1String("C-virtual-feedback-saturation.yaml"))
-      return open_scenario(f);
+  for (const QString& name : host::default_scenario_preference()) {
+    for (const QString& f : files) {
+      if (QFileInfo(f).completeBaseName() == name) return open_scenario(f);
+    }
   }
   return !files.isEmpty() && open_scenario(files.first());
 }

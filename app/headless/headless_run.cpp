@@ -56,7 +56,7 @@ void load_plugins(host::PluginHost& host, BlockRegistry& registry, const QString
 
 }  // namespace
 
-QString default_scenario_name() { return QStringLiteral("ideal-wall-demo"); }
+QString default_scenario_name() { return host::default_scenario_preference().last(); }
 
 int list_plugins(const QStringList& plugin_dirs) {
   host::PluginHost host;

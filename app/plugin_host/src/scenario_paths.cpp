@@ -16,7 +16,9 @@ QString user_scenario_dir() {
   return QDir(base).filePath(QStringLiteral("teleop-console/scenarios"));
 }
 
-QString installed_scenario_dir() { return QDir(resource_dir()).filePath(QStringLiteral("scenarios")); }
+QString installed_scenario_dir() {
+  return QDir(resource_dir()).filePath(QStringLiteral("scenarios"));
+}
 
 QStringList scenario_search_path() {
   QStringList dirs;
@@ -40,6 +42,10 @@ QString resolve_scenario(const QString& arg) {
   throw std::runtime_error(("scenario '" + arg + "': no such file, and no " + names.last() +
                             " in " + dirs.join(QStringLiteral(" or ")))
                                .toStdString());
+}
+
+QStringList default_scenario_preference() {
+  return {QStringLiteral("C-virtual-feedback-saturation"), QStringLiteral("ideal-wall-demo")};
 }
 
 }  // namespace teleop::host

@@ -17,6 +17,11 @@ QString installed_scenario_dir();
 /// The folders a bare scenario name is searched in, in order: user, then installed.
 QStringList scenario_search_path();
 
+/// Scenario names (file stems) the console opens by default, most preferred first: the paper's
+/// proposal (scenario C) once it is installed, then the ideal-wall demo, which is also the
+/// scenario embedded in the executable for headless runs without --scenario.
+QStringList default_scenario_preference();
+
 /// Resolves the --scenario argument. An empty argument stays empty (the embedded default). A
 /// path with a slash, or an existing file named as given, is returned unchanged. Otherwise
 /// `arg` is a bare name: `<dir>/<arg>` and `<dir>/<arg>.yaml` are tried in every folder of
