@@ -6,6 +6,7 @@ add_library(teleop_engine STATIC
   src/scenario_writer.cpp
   src/session.cpp
   src/metrics.cpp
+  src/handwriting.cpp
   src/run_writer.cpp
   src/async_writer.cpp
 )

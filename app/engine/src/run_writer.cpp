@@ -178,6 +178,7 @@ void RunWriter::add(const TickRecord& r) noexcept {
   log_.integer(r.contact_state);
   log_.integer(r.engaged);
   log_.integer(r.events, true);
+  handwriting_.add(r);
   if (r.normal_force > kTraceForceThreshold) {
     trace_.number(r.t);
     trace_.number(r.tip_surface[0]);
@@ -186,7 +187,8 @@ void RunWriter::add(const TickRecord& r) noexcept {
   }
 }
 
-std::string metrics_json(const Session& session, double wall_seconds) {
+std::string metrics_json(const Session& session, double wall_seconds,
+                         const HandwritingSummary* hw) {
   const MetricsSummary m = session.metrics().summary();
   const double sim = static_cast<double>(session.ticks_done()) / session.scenario().rate_hz;
   std::string s = "{\n";
@@ -212,6 +214,15 @@ std::string metrics_json(const Session& session, double wall_seconds) {
   field("max_rendered_force_N", num(m.max_rendered_N));
   field("mean_rendered_force_in_contact_N", num(m.mean_rendered_contact_N));
   field("saturation_activations", std::to_string(m.saturation_activations));
+  if (hw != nullptr && hw->available) {
+    field("hw_intended_strokes", std::to_string(hw->intended_strokes));
+    field("hw_written_segments", std::to_string(hw->written_segments));
+    field("hw_stroke_breaks", std::to_string(hw->stroke_breaks));
+    field("hw_rms_distance_m", num(hw->rms_distance_m));
+    field("hw_coverage", num(hw->coverage));
+    field("hw_height_width_ratio", num(hw->height_width_ratio));
+    field("hw_intended_height_width_ratio", num(hw->intended_height_width_ratio));
+  }
   field("events", std::to_string(session.event_count() + session.events_dropped()), true);
   return s + "}\n";
 }
@@ -233,7 +244,9 @@ void RunWriter::finish(const Session& session, double wall_seconds) {
               std::to_string(session.events_dropped()) + "}\n";
   }
   write_text(fs::path(dir_) / "events.jsonl", events);
-  write_text(fs::path(dir_) / "metrics.json", metrics_json(session, wall_seconds));
+  const HandwritingSummary hw = handwriting_.summarize(
+      session.intended_strokes(), session.mapping_params(), session.mapping_state());
+  write_text(fs::path(dir_) / "metrics.json", metrics_json(session, wall_seconds, &hw));
 }
 
 }  // namespace teleop

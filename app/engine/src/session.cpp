@@ -55,6 +55,7 @@ Session::Session(const Scenario& scenario, const BlockRegistry& registry,
   feedback_ =
       create<FeedbackFactoryFn>(scenario, registry, BlockKind::kFeedback, scenario.feedback, ctx);
   remote_ = create<RemoteFactoryFn>(scenario, registry, BlockKind::kRemote, scenario.remote, ctx);
+  intended_ = device_->intended_strokes();
 
   mapping_p_ = StylusMapping::configure(scenario.mapping);
   filter_p_ = TremorFilter::configure(scenario.filter);

@@ -37,6 +37,7 @@ HandOperator::HandOperator(const OperatorParams& p, const TrialDraw& d, TextLayo
   }
   const auto delay_ticks = static_cast<std::size_t>(std::lround(d.delay / dt));
   felt_ring_.assign(delay_ticks + 1, 0.0);
+  z_ring_.assign(delay_ticks + 1, p.writing.start.z());
   x_ = p.writing.start;
   v_ = Vec3::Zero();
   r_ = x_.head<2>();
@@ -70,6 +71,9 @@ void HandOperator::enter(Phase ph) noexcept {
     case Phase::kStroke:
       phase_T_ = std::max(0.1, strokes[static_cast<std::size_t>(stroke_)].length() / draw_.speed);
       break;
+    case Phase::kLift:
+      lift_free_ = false;
+      break;
     default:
       phase_T_ = 0.0;
   }
@@ -94,8 +98,10 @@ void HandOperator::move_eq_towards(double z_goal) noexcept {
 void HandOperator::step(const Vec3& f_ext) noexcept {
   // Reaction delay line of the felt normal force.
   felt_ring_[ring_pos_] = std::isfinite(f_ext.z()) ? f_ext.z() : 0.0;
+  z_ring_[ring_pos_] = x_.z();
   ring_pos_ = (ring_pos_ + 1) % felt_ring_.size();
   const double felt = felt_ring_[ring_pos_];  // oldest sample = delay ticks ago
+  const double z_felt = z_ring_[ring_pos_];   // where the hand was when that force acted
 
   const auto& strokes = layout_.strokes;
   const auto n_strokes = static_cast<int>(strokes.size());
@@ -136,9 +142,15 @@ void HandOperator::step(const Vec3& f_ext) noexcept {
     }
     case Phase::kLift:
       plan = strokes[static_cast<std::size_t>(stroke_)].points.back();
-      move_eq_towards(z_up);
-      if ((felt < p_.press.contact_threshold && x_.z() >= z_up - 0.5 * p_.writing.lift_height) ||
-          phase_t_ > 1.0) {
+      // Lift until the board is no longer felt at all, then lift_height more: with a soft
+      // rendered contact the force fades long after the first touch was felt.
+      if (!lift_free_ && felt < kFreeFraction * p_.press.contact_threshold) {
+        lift_free_ = true;
+        z_surface_ = z_felt;  // the release point, as the hand remembers it
+      }
+      move_eq_towards(lift_free_ ? z_surface_ + p_.writing.lift_height : z_eq_ + 1.0);
+      if ((lift_free_ && x_.z() >= z_surface_ + 0.5 * p_.writing.lift_height) ||
+          phase_t_ > 1.5) {
         if (stroke_ + 1 < n_strokes) {
           ++stroke_;
           enter(Phase::kTravel);
@@ -147,8 +159,8 @@ void HandOperator::step(const Vec3& f_ext) noexcept {
         }
       }
       break;
-    case Phase::kDone:
-      move_eq_towards(z_up);
+    case Phase::kDone:  // back to the rest posture the text was started from
+      move_eq_towards(std::max(z_up, p_.writing.start.z()));
       break;
   }
 

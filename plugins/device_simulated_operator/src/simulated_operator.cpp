@@ -66,4 +66,16 @@ void SimulatedOperatorDevice::write(const Vec3& force) noexcept {
   stepped_ = false;
 }
 
+std::vector<IntendedStroke> SimulatedOperatorDevice::intended_strokes() const {
+  std::vector<IntendedStroke> out;
+  const double z = hand_.params().writing.start.z();
+  for (const Stroke& s : hand_.layout().strokes) {
+    IntendedStroke is;
+    is.letter = s.glyph;
+    for (const Vec2& q : s.points) is.points.emplace_back(q.x(), q.y(), z);
+    out.push_back(std::move(is));
+  }
+  return out;
+}
+
 }  // namespace teleop::op

@@ -23,10 +23,19 @@ struct Params {
 class IdealPoint final : public Remote {
  public:
   IdealPoint(const Params& p, std::uint64_t seed) : p_(p), rng_(seed ^ 0x1dea1901ULL) {
-    // Orthonormal basis of the wall: u, v in its plane, n its outward normal.
+    // Orthonormal basis of the wall (trace x, y), as the Simbody board's: v is "up" (world z in
+    // the plane) and u = v x n on a wall; on a table-like surface u is world x and v = n x u, so
+    // text written along x reads upright in trace.csv.
     const Vec3& n = p_.wall_normal;
-    u_ = (std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY()).cross(n).normalized();
-    v_ = n.cross(u_);
+    const Vec3 up = Vec3::UnitZ() - Vec3::UnitZ().dot(n) * n;
+    if (up.norm() > 1e-6) {
+      v_ = up.normalized();
+      u_ = v_.cross(n);
+    } else {
+      const Vec3 ax = std::abs(n.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+      u_ = (ax - ax.dot(n) * n).normalized();
+      v_ = n.cross(u_);
+    }
     pose_.p = p_.initial_position;
     pose_.q = p_.initial_orientation;
     prev_depth_ = depth(pose_.p);

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "teleop/core/param.h"
 #include "teleop/core/types.h"
@@ -31,10 +32,20 @@ struct DeviceSample {
   bool valid = false;    ///< false when the device had no fresh, finite sample this tick
 };
 
+/// One pen-down stroke a device's user means to write, in the device base frame H_b (the
+/// board plane is H_b's x, y). Only simulated operators know their intent.
+struct IntendedStroke {
+  std::vector<Vec3> points;  ///< polyline, at least two points
+  int letter = 0;            ///< index of the character of the text it belongs to
+};
+
 /// An input device (real, replayed or simulated operator).
 class Device {
  public:
   virtual ~Device() = default;
+  /// The strokes the user intends to write (empty when unknown). Called once, after
+  /// construction; may allocate.
+  virtual std::vector<IntendedStroke> intended_strokes() const { return {}; }
   /// Reads the sample for tick `tick` (time t = tick * dt).
   virtual void read(std::int64_t tick, DeviceSample& out) noexcept = 0;
   /// Renders `force` (device base frame, N) on the stylus; called once per tick after read().

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "teleop/engine/handwriting.h"
 #include "teleop/engine/session.h"
 #include "teleop/engine/tick_record.h"
 
@@ -56,12 +57,15 @@ class RunWriter {
   std::string dir_;
   CsvFile log_;
   CsvFile trace_;
+  HandwritingRecorder handwriting_;
 };
 
 /// Column names of log.csv, in order.
 const std::vector<std::string>& log_columns();
 
-/// The run's metrics.json text.
-std::string metrics_json(const Session& session, double wall_seconds);
+/// The run's metrics.json text; the hw_* handwriting figures are included when `hw` is given and
+/// available.
+std::string metrics_json(const Session& session, double wall_seconds,
+                         const HandwritingSummary* hw = nullptr);
 
 }  // namespace teleop

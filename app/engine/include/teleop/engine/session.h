@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 #include "teleop/core/blocks.h"
 #include "teleop/core/clock.h"
@@ -57,6 +58,11 @@ class Session {
   std::int64_t total_ticks() const noexcept { return total_ticks_; }
   const MetricsAccumulator& metrics() const noexcept { return metrics_; }
   const Scenario& scenario() const noexcept { return scenario_; }
+  /// The strokes the device's user intends to write (empty when the device does not know).
+  const std::vector<IntendedStroke>& intended_strokes() const noexcept { return intended_; }
+  /// The mapping's parameters and state (start offsets once engaged).
+  const StylusMapping::Params& mapping_params() const noexcept { return mapping_p_; }
+  const StylusMapping::State& mapping_state() const noexcept { return mapping_s_; }
 
   /// Events so far (at most kMaxEvents; `events_dropped()` counts the rest).
   static constexpr int kMaxEvents = 4096;
@@ -94,6 +100,7 @@ class Session {
   int event_count_ = 0;
   std::int64_t events_dropped_ = 0;
   std::uint32_t latched_remote_events_ = 0;
+  std::vector<IntendedStroke> intended_;
 };
 
 }  // namespace teleop

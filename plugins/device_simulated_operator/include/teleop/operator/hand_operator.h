@@ -61,6 +61,7 @@ class HandOperator {
   /// The text placed in H_b (baseline-left corner at the start point).
   const TextLayout& layout() const noexcept { return layout_; }
   const TrialDraw& draw() const noexcept { return draw_; }
+  const OperatorParams& params() const noexcept { return p_; }
   /// Rough duration of the whole text (s), for sizing runs.
   double planned_duration() const noexcept;
 
@@ -77,6 +78,7 @@ class HandOperator {
   double plan_omega_;          ///< bandwidth of the motor-plan smoothing (rad/s)
 
   std::vector<double> felt_ring_;  ///< felt +z force history (reaction delay line)
+  std::vector<double> z_ring_;     ///< stylus normal position history, aligned with felt_ring_
   std::size_t ring_pos_ = 0;
 
   Vec3 x_, v_, f_hand_ = Vec3::Zero();
@@ -86,6 +88,9 @@ class HandOperator {
   double z_eq_;       ///< intended (equilibrium) normal position
   double z_surface_;  ///< where the operator felt the surface last
   bool surface_known_ = false;
+  bool lift_free_ = false;  ///< lifting: the board is no longer felt
+  /// Felt force (fraction of press.contact_threshold) below which the pen is felt free.
+  static constexpr double kFreeFraction = 0.1;
   double t_ = 0.0, phase_t_ = 0.0, phase_T_ = 0.0;
   Phase phase_ = Phase::kSettle;
   int stroke_ = 0;

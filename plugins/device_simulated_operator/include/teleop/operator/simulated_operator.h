@@ -31,6 +31,8 @@ class SimulatedOperatorDevice final : public Device {
   void read(std::int64_t tick, DeviceSample& out) noexcept override;
   void write(const Vec3& force) noexcept override;
   double force_limit() const noexcept override { return device_.params().peak_force; }
+  /// The Hershey strokes of the text, placed at the start point (z = start z).
+  std::vector<IntendedStroke> intended_strokes() const override;
 
   /// The simulated human (for tests and logging).
   const HandOperator& hand() const noexcept { return hand_; }
