@@ -1,0 +1,40 @@
+# teleop-report (app/report): reading layer unit tests, and the executable on a small batch
+# fixture made from real runs (fixture/, regenerated with make_fixture.py: 5 trials of the
+# Simbody arm and the freehand board, logs at 10 Hz, traces every 10th tick, first 15 s).
+if(NOT TARGET teleop-report)
+  message(STATUS "tests/report skipped: teleop-report is not built")
+  return()
+endif()
+add_executable(report_tests report_reading_test.cpp report_output_test.cpp)
+target_link_libraries(report_tests PRIVATE teleop_report_lib GTest::gtest_main)
+add_test(NAME report.unit COMMAND report_tests --gtest_filter=-ReportImages.*)
+
+set(exe $<TARGET_FILE:teleop-report>)
+set(fixture ${CMAKE_CURRENT_SOURCE_DIR}/fixture)
+set(work ${CMAKE_CURRENT_BINARY_DIR}/out)
+function(report_test name mode exit regex html_regex)
+  add_test(NAME report.${name}
+    COMMAND ${CMAKE_COMMAND} -DEXE=${exe} -DFIXTURE=${fixture} -DWORK=${work}/${name}
+            -DMODE=${mode} -DEXPECT_EXIT=${exit} "-DEXPECT_REGEX=${regex}"
+            "-DEXPECT_HTML_REGEX=${html_regex}" -P ${CMAKE_CURRENT_SOURCE_DIR}/run_report.cmake)
+endfunction()
+
+report_test(fixture_report ok 0 "report .*report.html \\(12 figures, 0 missing\\)"
+            "Paper vs ours;Handwriting;stroke_breaks;C-virtual-feedback-saturation;48.32;trials/freehand/seed-1/")
+add_test(NAME report.fixture_images
+  COMMAND ${CMAKE_COMMAND} -E env TELEOP_REPORT_BATCH=${work}/fixture_report
+          TELEOP_REPORT_MIN_IMAGES=12 $<TARGET_FILE:report_tests> --gtest_filter=ReportImages.*)
+set_tests_properties(report.fixture_images PROPERTIES DEPENDS report.fixture_report)
+
+report_test(malformed_results_exit_2 bad_line3 2
+            "results.csv:3: 13 cells, but the header has 14 columns" "")
+report_test(missing_trials_still_reports no_trials 0
+            "warning: .*/trials: missing, no figure from the trial logs;figure missing: .*chalk trace"
+            "Paper vs ours;Figures not drawn;force figure;Trials</h2>;seed-1/")
+set(run_cli ${PROJECT_SOURCE_DIR}/tests/cli/run_cli.cmake)
+add_test(NAME report.usage_exit_2
+  COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}" -DEXPECT_EXIT=2 "-DEXPECT_REGEX=usage: teleop-report BATCH_DIR"
+          -P ${run_cli})
+add_test(NAME report.missing_dir_exit_2
+  COMMAND ${CMAKE_COMMAND} "-DCMD=${exe};${work}/nope" -DEXPECT_EXIT=2
+          "-DEXPECT_REGEX=out/nope: no such directory" -P ${run_cli})
