@@ -34,8 +34,13 @@ cli_test(seed_run_a 0 "" ${exe} --headless --quiet --seed 7 --set remote.sensor.
 cli_test(seed_run_b 0 "" ${exe} --headless --quiet --seed 7 --set remote.sensor.noise_std=0.1 --out ${out}/seed_b)
 set_tests_properties(cli.same_seed_same_log PROPERTIES DEPENDS "cli.seed_run_a;cli.seed_run_b")
 
+set(report_exe)
+if(TARGET teleop-report)
+  set(report_exe -DREPORT_EXE=$<TARGET_FILE:teleop-report>)
+endif()
 add_test(NAME layering
-  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DEXE=${exe} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DEXE=${exe} ${report_exe}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.cmake)
 
 # The parameter reference in docs/scenarios.md is generated; check it matches the code (only when
 # every plugin is built, since the reference lists them all).

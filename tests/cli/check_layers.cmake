@@ -1,7 +1,9 @@
 # Layering rules, checked on the sources and on the built executable:
 #  - the core and the engine include no Qt and no Simbody headers;
 #  - only sim/ includes Simbody;
-#  - the headless executable does not link any GUI library.
+#  - the headless executable does not link any GUI library;
+#  - the batch report (REPORT_EXE, app/report) may use Qt Gui/Widgets but never the engine, the
+#    core, Simbody or OSG: it only reads files.
 file(GLOB_RECURSE core_files ${SRC}/app/core/*.h ${SRC}/app/core/*.cpp ${SRC}/app/engine/*.h ${SRC}/app/engine/*.cpp)
 foreach(f IN LISTS core_files)
   file(STRINGS ${f} bad REGEX "#include *<(Q[A-Za-z]+|Simbody|SimTK|osg)")
@@ -22,5 +24,32 @@ if(NOT rc EQUAL 0)
 endif()
 if(dyn MATCHES "Qt6Widgets|Qt6Gui|Qt6OpenGL|libosg|libGL|SimTK")
   message(FATAL_ERROR "the headless executable links a GUI or simulation library:\n${dyn}")
+endif()
+if(DEFINED REPORT_EXE)
+  file(GLOB_RECURSE report_files ${SRC}/app/report/*.h ${SRC}/app/report/*.cpp)
+  foreach(f IN LISTS report_files)
+    file(STRINGS ${f} bad REGEX "#include *[<\"](teleop/(engine|core|plugin_host|sdk)/|Simbody|SimTK|osg)")
+    if(bad)
+      message(FATAL_ERROR "${f}: the batch report must not use the engine, core, Simbody or OSG: ${bad}")
+    endif()
+  endforeach()
+  execute_process(COMMAND readelf -d ${REPORT_EXE} OUTPUT_VARIABLE dyn RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "readelf failed on ${REPORT_EXE}")
+  endif()
+  if(dyn MATCHES "SimTK|libosg|OpenThreads|yaml-cpp|libteleop")
+    message(FATAL_ERROR "teleop-report links the engine or a simulation library:\n${dyn}")
+  endif()
+  # The engine and core are static libraries: look for their symbols, too.
+  execute_process(COMMAND nm -C --defined-only ${REPORT_EXE} OUTPUT_VARIABLE syms RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "nm failed on ${REPORT_EXE}")
+  endif()
+  string(REGEX MATCHALL "[^\n]*teleop::[^\n]*" teleop_syms "${syms}")
+  list(FILTER teleop_syms EXCLUDE REGEX "teleop::report::")
+  if(teleop_syms)
+    list(GET teleop_syms 0 first)
+    message(FATAL_ERROR "teleop-report contains engine/core code, e.g. ${first}")
+  endif()
 endif()
 message("layering OK")
