@@ -6,8 +6,10 @@
 #      unpacked into another random folder and then moved (it must not care where it lives):
 #      --version, --list-plugins (every plugin loaded from inside the unpacked tree, none FAILED),
 #      the installed scenario ideal-wall-demo headless, and a scenario from the user's XDG
-#      scenario folder by bare name -- each exit 0; every ELF file resolves its libraries and
-#      has only $ORIGIN-relative RPATHs;
+#      scenario folder by bare name -- each exit 0; the batch report lib/teleop-console/
+#      teleop-report on a one-trial batch made from the ideal-wall-demo run (no display: the
+#      offscreen Qt platform); every ELF file resolves its libraries and has only
+#      $ORIGIN-relative RPATHs;
 #   3. desktop-file-validate, appstreamcli validate --no-net, and lintian (errors fail).
 # Works with or without the GUI library (lib/libteleop-gui.so): nothing here needs it.
 set -euo pipefail
@@ -62,6 +64,24 @@ check_tree() {
     || fail "installed scenario ideal-wall-demo exited $?"
   [ -s "$work/run-installed/metrics.json" ] || fail "ideal-wall-demo wrote no metrics.json"
   grep -q '"outcome": *"success"' "$work/run-installed/metrics.json" || fail "ideal-wall-demo did not succeed"
+
+  # The batch report, as the console runs it after a batch: a one-trial batch from that run.
+  local report="$root/$prefix/lib/teleop-console/teleop-report" batch="$work/batch"
+  [ -x "$report" ] || fail "$report missing"
+  mkdir -p "$batch/trials/C-demo"
+  cp -r "$work/run-installed" "$batch/trials/C-demo/seed-1"
+  printf 'scenario,trial,seed,outcome,md_N,delta_fmax_N\nC-demo,0,1,success,1.5,2.5\n' \
+    > "$batch/results.csv"
+  printf '{"batch": {"scenarios": ["C-demo"], "trials": 1, "base_seed": 1, "shard": null, "jobs": 1, "version": "%s"}, "scenarios": {}}\n' \
+    "$(head -1 "$work/version.txt" | cut -d' ' -f2)" > "$batch/summary.json"
+  local rc=0
+  (cd "$work" && env -u QT_QPA_PLATFORM "$report" "$batch") > "$work/report.txt" 2>&1 || rc=$?
+  [ "$rc" -eq 0 ] || { cat "$work/report.txt"; fail "installed teleop-report exited $rc"; }
+  for f in report.html figures/force-C-demo.png figures/chalk-C-demo.png; do
+    [ -s "$batch/$f" ] || { cat "$work/report.txt"; fail "teleop-report wrote no $f"; }
+  done
+  echo "   teleop-report: $(tail -1 "$work/report.txt")"
+  rm -rf "$batch"
 
   # The user's scenario folder is searched before the installed scenarios.
   local user="$XDG_DATA_HOME/teleop-console/scenarios"
