@@ -54,7 +54,7 @@ void draw_panel(QCustomPlot* plot, QCPAxisRect* rect, const ScenarioForces& forc
   add_reference_line(plot, rect, kPaperHumanMeanN, kBandPen,
                      QStringLiteral("freehand mean −7.25 N"), true);
   add_reference_line(plot, rect, kPaperHumanPeakN, kBandPen,
-                     QStringLiteral("freehand peak −12.16 N"), false);
+                     QStringLiteral("freehand peak −12.16 N"), true);
   const QColor color = scenario_color(forces.stem);
   QColor faint = color;
   faint.setAlpha(70);

@@ -20,12 +20,27 @@ QString cell(const QString& html, const char* cls = nullptr) {
 
 /// "median [Q1, Q3]" of a metric, or a dash.
 QString median_iqr(const Batch& batch, const std::string& stem, const std::string& metric,
-                   int decimals = 2) {
+                   int decimals = 2, double scale = 1.0) {
   const auto s = batch.stats(stem, metric);
   if (!s) return QStringLiteral("—");
   return QStringLiteral("%1 <span class=\"iqr\">[%2, %3]</span>")
-      .arg(format_number(s->median, decimals), format_number(s->q1, decimals),
-           format_number(s->q3, decimals));
+      .arg(format_number(s->median * scale, decimals), format_number(s->q1 * scale, decimals),
+           format_number(s->q3 * scale, decimals));
+}
+
+/// How a handwriting column is shown: heading, unit scale, decimals.
+struct HandwritingColumn {
+  QString heading;
+  double scale = 1.0;
+  int decimals = 3;
+};
+
+HandwritingColumn handwriting_column(const std::string& column) {
+  if (column == "hw_rms_distance_m") return {QStringLiteral("RMS distance [mm]"), 1000.0, 2};
+  if (column == "hw_coverage") return {QStringLiteral("stroke coverage [%]"), 100.0, 1};
+  if (column == "hw_stroke_breaks") return {QStringLiteral("stroke breaks"), 1.0, 1};
+  if (column == "hw_height_width_ratio") return {QStringLiteral("height / width"), 1.0, 2};
+  return {html_escape(QString::fromStdString(column.substr(3))), 1.0, 3};
 }
 
 /// Seeds as compact ranges: "1–20" or "1–3, 7, 9".
@@ -128,11 +143,16 @@ QString handwriting_table(const Batch& batch) {
   }
   if (columns.empty()) return {};
   QString html = QStringLiteral("<table class=\"data\">\n<thead><tr><th>scenario</th>");
-  for (const std::string& c : columns) html += QStringLiteral("<th>%1</th>").arg(esc(c.substr(3)));
+  for (const std::string& c : columns) {
+    html += QStringLiteral("<th>%1</th>").arg(handwriting_column(c).heading);
+  }
   html += QStringLiteral("</tr></thead>\n<tbody>\n");
   for (const std::string& stem : batch.scenario_order()) {
     html += QStringLiteral("<tr>") + cell(esc(stem), "name");
-    for (const std::string& c : columns) html += cell(median_iqr(batch, stem, c, 3));
+    for (const std::string& c : columns) {
+      const HandwritingColumn hw = handwriting_column(c);
+      html += cell(median_iqr(batch, stem, c, hw.decimals, hw.scale));
+    }
     html += QStringLiteral("</tr>\n");
   }
   return html + QStringLiteral("</tbody></table>\n");

@@ -105,7 +105,7 @@ void add_panel_tag(QCustomPlot* plot, QCPAxisRect* rect, const QString& text, co
   tag->setText(text);
   tag->setFont(figure_font(14, true));
   tag->setColor(color);
-  tag->setBrush(QColor(255, 255, 255, 215));
+  tag->setBrush(QColor(255, 255, 255, 170));
   tag->setPadding(QMargins(4, 2, 4, 2));
 }
 

@@ -20,7 +20,7 @@ function(report_test name mode exit regex html_regex)
 endfunction()
 
 report_test(fixture_report ok 0 "report .*report.html \\(12 figures, 0 missing\\)"
-            "Paper vs ours;Handwriting;stroke_breaks;C-virtual-feedback-saturation;48.32;trials/freehand/seed-1/")
+            "Paper vs ours;Handwriting;stroke breaks;C-virtual-feedback-saturation;48.32;trials/freehand/seed-1/")
 add_test(NAME report.fixture_images
   COMMAND ${CMAKE_COMMAND} -E env TELEOP_REPORT_BATCH=${work}/fixture_report
           TELEOP_REPORT_MIN_IMAGES=12 $<TARGET_FILE:report_tests> --gtest_filter=ReportImages.*)
