@@ -31,6 +31,10 @@ report_test(malformed_results_exit_2 bad_line3 2
 report_test(missing_trials_still_reports no_trials 0
             "warning: .*/trials: missing, no figure from the trial logs;figure missing: .*chalk trace"
             "Paper vs ours;Figures not drawn;force figure;Trials</h2>;seed-1/")
+report_test(malformed_summary_exit_2 bad_summary 2 "summary.json:[34]: invalid JSON" "")
+report_test(malformed_trial_log_still_reports bad_trial_log 0
+            "warning: .*B-virtual-feedback/seed-1/log.csv:5: column 't': 'oops' is not a number;figure missing: B"
+            "Trial files that could not be used;seed-1/log.csv:5: column")
 set(run_cli ${PROJECT_SOURCE_DIR}/tests/cli/run_cli.cmake)
 add_test(NAME report.usage_exit_2
   COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}" -DEXPECT_EXIT=2 "-DEXPECT_REGEX=usage: teleop-report BATCH_DIR"

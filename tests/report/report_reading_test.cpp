@@ -199,3 +199,21 @@ TEST(Representative, SuccessClosestToTheMedianElseFirst) {
   EXPECT_EQ(choose_representative(b, "B")->seed, 7);  // no success: the first trial
   EXPECT_EQ(choose_representative(b, "none"), nullptr);
 }
+
+TEST(CsvTable, GarbageNeverCrashes) {
+  const std::string inputs[] = {
+      std::string("\0\1\2,\xff\xfe\n\"\n", 9), "scenario\n",        ",,,,\n,,\n",
+      "a\n" + std::string(200000, 'x') + "\n", "\"a\"\"b,c\n1,2\n", "a,b\n1,2,3,4,5\n"};
+  int i = 0;
+  for (const std::string& text : inputs) {
+    const auto path = write_temp("garbage" + std::to_string(i++) + ".csv", text);
+    Batch b;
+    EXPECT_NE(error_of([&] { read_results(path, b); }), "") << text.substr(0, 20);
+    EXPECT_NO_FATAL_FAILURE({
+      try {
+        read_trace(path);
+      } catch (const ReportError&) {
+      }
+    });
+  }
+}

@@ -2,6 +2,7 @@
 # exit code, the messages and the report.
 #   cmake -DEXE=teleop-report -DFIXTURE=dir -DWORK=dir -DMODE=ok|bad_line3|no_trials
 #         -DEXPECT_EXIT=n -DEXPECT_REGEX="a;b" [-DEXPECT_HTML_REGEX="a;b"] -P run_report.cmake
+# MODE also: bad_summary (truncated JSON), bad_trial_log (a non-number on line 5 of one log.csv).
 file(REMOVE_RECURSE ${WORK})
 file(COPY ${FIXTURE}/ DESTINATION ${WORK})
 if(MODE STREQUAL "bad_line3")
@@ -15,6 +16,17 @@ if(MODE STREQUAL "bad_line3")
   file(WRITE ${WORK}/results.csv "${text}\n")
 elseif(MODE STREQUAL "no_trials")
   file(REMOVE_RECURSE ${WORK}/trials)
+elseif(MODE STREQUAL "bad_summary")
+  file(WRITE ${WORK}/summary.json "{\n  \"batch\": {\"scenarios\": [\"A\",\n")
+elseif(MODE STREQUAL "bad_trial_log")
+  set(log ${WORK}/trials/B-virtual-feedback/seed-1/log.csv)
+  file(STRINGS ${log} lines)
+  list(GET lines 4 line5)
+  string(REGEX REPLACE "^[^,]*," "oops," line5 "${line5}")
+  list(REMOVE_AT lines 4)
+  list(INSERT lines 4 "${line5}")
+  list(JOIN lines "\n" text)
+  file(WRITE ${log} "${text}\n")
 endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -E env QT_QPA_PLATFORM=offscreen ${EXE} ${WORK}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
