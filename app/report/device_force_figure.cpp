@@ -31,7 +31,8 @@ bool write_device_force_figure(const std::string& stem, const QString& trial_lab
   rect->axis(QCPAxis::atBottom)->setRange(log.t.front(), log.t.back());
   rect->axis(QCPAxis::atLeft)->setRange(-y_max, y_max);
   rect->axis(QCPAxis::atBottom)->setLabel(QStringLiteral("time t [s]"));
-  rect->axis(QCPAxis::atLeft)->setLabel(QStringLiteral("force rendered on the device f_h [N]"));
+  rect->axis(QCPAxis::atLeft)
+      ->setLabel(QStringLiteral("force rendered on the device f_h, device frame [N]"));
 
   shade_intervals(plot.get(), rect, log.saturation, -y_max, y_max, QColor(230, 159, 0, 60));
   const QPen limit_pen(QColor(180, 30, 30), 1.8, Qt::DashLine);
@@ -40,11 +41,11 @@ bool write_device_force_figure(const std::string& stem, const QString& trial_lab
   add_reference_line(plot.get(), rect, -kDeviceForceLimitN, limit_pen, QStringLiteral("−3.3 N"),
                      false);
   add_curve(plot.get(), rect, log.t, log.f_h_x, QPen(QColor(0x56, 0xB4, 0xE9), 1.3),
-            QStringLiteral("x"));
+            QStringLiteral("x component"));
   add_curve(plot.get(), rect, log.t, log.f_h_y, QPen(QColor(0xCC, 0x79, 0xA7), 1.3),
-            QStringLiteral("y"));
+            QStringLiteral("y component"));
   add_curve(plot.get(), rect, log.t, log.f_h_z, QPen(QColor(0x00, 0x72, 0xB2), 1.3),
-            QStringLiteral("z (device frame)"));
+            QStringLiteral("z component"));
   add_curve(plot.get(), rect, log.t, norm, QPen(QColor(20, 20, 20), 2.0),
             QStringLiteral("magnitude (peak %1 N)").arg(peak, 0, 'f', 2));
   add_legend_entry(plot.get(), rect, QStringLiteral("device force limit"), limit_pen, Qt::NoBrush);

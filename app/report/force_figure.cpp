@@ -56,8 +56,7 @@ void draw_panel(QCustomPlot* plot, QCPAxisRect* rect, const ScenarioForces& forc
   add_reference_line(plot, rect, kPaperHumanPeakN, kBandPen,
                      QStringLiteral("freehand peak −12.16 N"), true);
   const QColor color = scenario_color(forces.stem);
-  QColor faint = color;
-  faint.setAlpha(70);
+  const QColor faint(140, 140, 140, 70);  // other trials: grey, so the representative stands out
   for (size_t i = 0; i < forces.others.size(); ++i) {
     const QString name = legend && i == 0
                              ? QStringLiteral("other trials (%1)").arg(forces.others.size())

@@ -125,7 +125,7 @@ ReportFigures write_figures(const Batch& batch) {
            label + QStringLiteral(": board-normal force"),
            QStringLiteral("Board-normal end-effector force f_e,z vs time. Bold: the representative "
                           "trial (%1; the success whose MD is closest to the scenario median). "
-                          "Thin: the other %2 trials. Grey band: the paper's freehand human "
+                          "Thin grey: the other %2 trials. Grey band: the paper's freehand human "
                           "reference, mean −7.25 N to peak −12.16 N. Orange: reference "
                           "saturation active in the representative trial.")
                .arg(trial_label(*rep))
