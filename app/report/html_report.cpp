@@ -12,7 +12,7 @@ namespace {
 
 const char* const kStyle = R"css(
 body { font-family: "DejaVu Sans", "Helvetica Neue", Arial, sans-serif; color: #222;
-       max-width: 1180px; margin: 2em auto; padding: 0 1.2em; line-height: 1.45; }
+       max-width: 1320px; margin: 2em auto; padding: 0 1.2em; line-height: 1.45; }
 h1 { font-size: 1.7em; margin-bottom: 0.1em; }
 h2 { font-size: 1.25em; border-bottom: 1px solid #ccc; padding-bottom: 0.2em; margin-top: 2em; }
 h3 { font-size: 1.05em; margin: 1.4em 0 0.3em; }
@@ -22,7 +22,8 @@ th, td { padding: 0.3em 0.6em; border-bottom: 1px solid #e2e2e2; }
 thead th { background: #f3f3f3; border-bottom: 1.5px solid #999; text-align: center; }
 table.manifest th { text-align: left; background: none; color: #555; font-weight: normal; }
 table.data td { text-align: right; font-variant-numeric: tabular-nums; }
-table.data td.name { text-align: left; font-weight: bold; }
+table.data td.name { text-align: left; font-weight: bold; white-space: nowrap; }
+table.data td.link { text-align: left; }
 td.paper { color: #555; background: #f8f8f4; }
 td.bad { color: #b00020; font-weight: bold; }
 tr.reference td { color: #555; font-style: italic; }

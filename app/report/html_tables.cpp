@@ -23,7 +23,7 @@ QString median_iqr(const Batch& batch, const std::string& stem, const std::strin
                    int decimals = 2, double scale = 1.0) {
   const auto s = batch.stats(stem, metric);
   if (!s) return QStringLiteral("—");
-  return QStringLiteral("%1 <span class=\"iqr\">[%2, %3]</span>")
+  return QStringLiteral("%1<br><span class=\"iqr\">[%2, %3]</span>")
       .arg(format_number(s->median * scale, decimals), format_number(s->q1 * scale, decimals),
            format_number(s->q3 * scale, decimals));
 }
@@ -178,7 +178,8 @@ QString trials_table(const Batch& batch, const ReportFigures& figures) {
             cell(QStringLiteral("<a href=\"%1\">%2</a>%3")
                      .arg(html_escape(href), html_escape(folder),
                           is_rep ? QStringLiteral(" <span class=\"tag\">representative</span>")
-                                 : QString()));
+                                 : QString()),
+                 "link");
     html += QStringLiteral("</tr>\n");
   }
   return html + QStringLiteral("</tbody></table>\n");
