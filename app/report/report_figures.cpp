@@ -191,8 +191,8 @@ ReportFigures write_figures(const Batch& batch) {
   }
   if (!stack.empty()) {
     const QString letters = QString::fromStdString(letters_of(stacked));
-    save(QStringLiteral("force-%1.png").arg(letters),
-         write_force_stack(stack, dir + "/figures/force-" + letters + ".png"),
+    save(QStringLiteral("stacked-force-%1.png").arg(letters),
+         write_force_stack(stack, dir + "/figures/stacked-force-" + letters + ".png"),
          QStringLiteral("Scenarios %1: board-normal force").arg(letters),
          QStringLiteral("Board-normal force of the representative trials of scenarios %1, one "
                         "time axis and one force range (as the paper's force figures). Grey "
@@ -217,8 +217,8 @@ ReportFigures write_figures(const Batch& batch) {
              .arg(c.label));
   }
   if (boards.size() > 1) {
-    save(QStringLiteral("chalk-all.png"),
-         write_chalk_composite(boards, dir + "/figures/chalk-all.png"),
+    save(QStringLiteral("side-by-side-chalk.png"),
+         write_chalk_composite(boards, dir + "/figures/side-by-side-chalk.png"),
          QStringLiteral("All scenarios: what was written"),
          QStringLiteral("The chalk traces of the representative trials side by side, at one "
                         "scale (like the paper's photos of the three outcomes)."));
