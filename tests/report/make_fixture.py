@@ -10,6 +10,13 @@ rounded to 5 decimals) to keep a committed fixture small, plus results.csv and s
 the batch layout of issue 5 (docs/report.md). hw_stroke_breaks is counted from the full trace
 (a new stroke after a gap longer than 1.5 ms); other handwriting metrics are left out.
 Standard library only.
+
+tests/report/fixture/ was made this way (before the batch scenarios existed): A, B and C are
+resources/scenarios/simbody-wall-demo.yaml with the device replaced by `plugin:
+simulated_operator, text: ACG`; C with saturation threshold [4, 4, 4] (so the fixture has
+saturation intervals), B with `controller.saturation.enabled=false`, A also with `feedback:
+measured_cosh`; freehand is resources/scenarios/freehand.yaml. Seeds A 1, B 1, C 1-2, freehand 1:
+    make_fixture.py SRC tests/report/fixture --log-every 100 --trace-every 10 --max-time 15
 """
 import argparse
 import csv
