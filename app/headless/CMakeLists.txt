@@ -1,5 +1,5 @@
 # teleop-console: entry point and headless mode. Links QtCore only (never Widgets or OpenGL).
-add_executable(teleop-console main.cpp headless_run.cpp)
+add_executable(teleop-console main.cpp headless_run.cpp run_loop.cpp)
 target_link_libraries(teleop-console PRIVATE teleop_plugin_host teleop_engine Qt6::Core)
 target_compile_definitions(teleop-console PRIVATE TELEOP_VERSION="${PROJECT_VERSION}")
 qt_add_resources(teleop-console default_scenario

@@ -1,19 +1,15 @@
 #include "headless_run.h"
 
 #include <QDir>
-#include <QElapsedTimer>
 #include <QFile>
 #include <QFileInfo>
-#include <atomic>
-#include <csignal>
 #include <cstdio>
 #include <filesystem>
 
-#include "teleop/core/clock.h"
+#include "run_loop.h"
 #include "teleop/core/contact_classifier.h"
 #include "teleop/core/mapping.h"
 #include "teleop/core/tremor_filter.h"
-#include "teleop/engine/async_writer.h"
 #include "teleop/engine/run_writer.h"
 #include "teleop/engine/scenario.h"
 #include "teleop/engine/session.h"
@@ -23,9 +19,6 @@
 namespace teleop::app {
 
 namespace {
-
-std::atomic<bool> g_interrupted{false};
-extern "C" void on_signal(int) { g_interrupted.store(true); }
 
 void print_err(const QString& s) { std::fprintf(stderr, "teleop-console: %s\n", qPrintable(s)); }
 
@@ -45,6 +38,8 @@ QString materialize_default(const QString& dir) {
   return QDir(dir).filePath(default_scenario_name() + ".yaml");
 }
 
+}  // namespace
+
 void load_plugins(host::PluginHost& host, BlockRegistry& registry, const QStringList& dirs,
                   bool report) {
   host.load_all(host::PluginHost::search_path(dirs), registry);
@@ -53,8 +48,6 @@ void load_plugins(host::PluginHost& host, BlockRegistry& registry, const QString
     if (!r.loaded) print_err(QStringLiteral("warning: plugin %1 skipped: %2").arg(r.path, r.error));
   }
 }
-
-}  // namespace
 
 QString default_scenario_name() { return host::default_scenario_preference().last(); }
 
@@ -154,27 +147,8 @@ int run_headless(const HeadlessOptions& opt) {
     Session session(scenario, registry, host::resource_dir().toStdString());
     RunWriter writer(out_dir.toStdString(), scenario);
 
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    FreeRunPacer pacer;
-    QElapsedTimer timer;
-    timer.start();
-    TickRecord rec;
-    {
-      AsyncRunWriter async(writer);
-      while (!session.finished()) {
-        if (g_interrupted.load(std::memory_order_relaxed)) {
-          session.interrupt();
-          break;
-        }
-        pacer.wait_for_tick(session.ticks_done());
-        session.tick(rec);
-        async.push(rec);
-      }
-      async.close();
-    }
-    const double wall = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
-    writer.finish(session, wall);
+    install_interrupt_handler();
+    const double wall = run_session(session, writer, /*async=*/true);
 
     const MetricsSummary m = session.metrics().summary();
     if (!opt.quiet) {

@@ -3,6 +3,13 @@
 #include <QString>
 #include <QStringList>
 
+namespace teleop {
+class BlockRegistry;
+namespace host {
+class PluginHost;
+}
+}  // namespace teleop
+
 namespace teleop::app {
 
 /// Options of a headless run (from the command line).
@@ -17,6 +24,11 @@ struct HeadlessOptions {
 /// Runs the scenario. Returns the process exit code: 0 success, 1 the task failed (safety stop,
 /// broken chalk, interrupted), 2 bad input (the error is printed on stderr).
 int run_headless(const HeadlessOptions& options);
+
+/// Loads every plugin of the search path (host::PluginHost::search_path(`dirs`)) into
+/// `registry`; with `report`, prints a warning on stderr for each plugin that was skipped.
+void load_plugins(host::PluginHost& host, BlockRegistry& registry, const QStringList& dirs,
+                  bool report);
 
 /// Prints every plugin found on the search path with its load status; returns 0.
 int list_plugins(const QStringList& plugin_dirs);

@@ -1,0 +1,63 @@
+#include "run_loop.h"
+
+#include <QElapsedTimer>
+#include <atomic>
+#include <csignal>
+
+#include "teleop/core/clock.h"
+#include "teleop/engine/async_writer.h"
+
+namespace teleop::app {
+
+namespace {
+std::atomic<bool> g_interrupted{false};
+extern "C" void on_signal(int) { g_interrupted.store(true); }
+
+template <typename Sink>
+void loop(Session& session, Sink&& sink) {
+  FreeRunPacer pacer;
+  TickRecord rec;
+  while (!session.finished()) {
+    if (g_interrupted.load(std::memory_order_relaxed)) {
+      session.interrupt();
+      break;
+    }
+    pacer.wait_for_tick(session.ticks_done());
+    session.tick(rec);
+    sink(rec);
+  }
+}
+}  // namespace
+
+QStringList run_overrides(const std::optional<QString>& seed,
+                          const std::optional<QString>& duration, const QStringList& sets) {
+  QStringList out;
+  if (seed) out << QStringLiteral("seed=") + *seed;
+  if (duration) out << QStringLiteral("duration=") + *duration;
+  out << sets;
+  return out;
+}
+
+void install_interrupt_handler() {
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+}
+
+bool interrupt_requested() noexcept { return g_interrupted.load(std::memory_order_relaxed); }
+
+double run_session(Session& session, RunWriter& writer, bool async) {
+  QElapsedTimer timer;
+  timer.start();
+  if (async) {
+    AsyncRunWriter queue(writer);
+    loop(session, [&](const TickRecord& r) { queue.push(r); });
+    queue.close();
+  } else {
+    loop(session, [&](const TickRecord& r) { writer.add(r); });
+  }
+  const double wall = static_cast<double>(timer.nsecsElapsed()) * 1e-9;
+  writer.finish(session, wall);
+  return wall;
+}
+
+}  // namespace teleop::app
