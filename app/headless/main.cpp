@@ -1,15 +1,18 @@
 // teleop-console: the console's entry point. Headless mode needs QtCore only; the GUI (when
 // built) lives in a separate library so that headless runs never load Widgets or OpenGL.
-#include <QCommandLineParser>
-#include <QCoreApplication>
 #include <dlfcn.h>
 
+#include <QCommandLineParser>
+#include <QCoreApplication>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string_view>
 
+#include "batch_run.h"
 #include "headless_run.h"
+#include "run_loop.h"
 
 #ifndef TELEOP_GUI_LIBDIR
 #define TELEOP_GUI_LIBDIR "lib"
@@ -24,7 +27,7 @@ int run_gui(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
     if (a == "--headless" || a.starts_with("--list-") || a == "--help" || a == "-h" ||
-        a == "--help-all" || a == "--version" || a == "-v") {
+        a == "--batch" || a == "--merge" || a == "--help-all" || a == "--version" || a == "-v") {
       return -1;
     }
   }
@@ -52,10 +55,17 @@ int main(int argc, char** argv) {
   QCoreApplication::setApplicationVersion(QStringLiteral(TELEOP_VERSION));
 
   QCommandLineParser cli;
-  cli.setApplicationDescription(QStringLiteral(
-      "Teleop Console: haptic bilateral teleoperation of admittance-controlled robots.\n"
-      "Without --scenario it runs the embedded default scenario (%1).")
-                                    .arg(teleop::app::default_scenario_name()));
+  cli.setApplicationDescription(
+      QStringLiteral(
+          "Teleop Console: haptic bilateral teleoperation of admittance-controlled robots.\n"
+          "Without --scenario it runs the embedded default scenario (%1).\n\n"
+          "Batch mode (docs/batch.md):\n"
+          "  teleop-console --headless --batch --scenarios A,B,C[,freehand] --trials N --jobs J\n"
+          "                 --out DIR [--shard i/n] [--seed BASE] [--duration S] [--set k=v ...]\n"
+          "  runs N trials per scenario (seed BASE+k, BASE default 1) on J threads and writes\n"
+          "  DIR/results.csv, timing.csv, summary.json, batch.json, trials/<scenario>/seed-<s>/.\n"
+          "  teleop-console --merge DIR1 DIR2 ... --out OUT  combines shard folders.")
+          .arg(teleop::app::default_scenario_name()));
   cli.addHelpOption();
   cli.addVersionOption();
   const QCommandLineOption headless(QStringLiteral("headless"),
@@ -83,7 +93,27 @@ int main(int argc, char** argv) {
   const QCommandLineOption params(QStringLiteral("list-parameters"),
                                   QStringLiteral("Print every scenario key (Markdown) and exit."));
   const QCommandLineOption quiet(QStringLiteral("quiet"), QStringLiteral("Print errors only."));
-  cli.addOptions({headless, scenario, out, seed, duration, set, plugin_path, list, params, quiet});
+  const QCommandLineOption batch(QStringLiteral("batch"),
+                                 QStringLiteral("Batch mode: seeded trials of --scenarios."));
+  const QCommandLineOption scenarios(
+      QStringLiteral("scenarios"),
+      QStringLiteral("Batch: comma-separated scenarios (files, names, or a unique stem prefix "
+                     "before '-', e.g. A for A-measured-feedback)."),
+      QStringLiteral("A,B,..."));
+  const QCommandLineOption trials(QStringLiteral("trials"),
+                                  QStringLiteral("Batch: trials per scenario (default 1)."),
+                                  QStringLiteral("N"));
+  const QCommandLineOption jobs(QStringLiteral("jobs"),
+                                QStringLiteral("Batch: worker threads (default: one per core)."),
+                                QStringLiteral("J"));
+  const QCommandLineOption shard(QStringLiteral("shard"),
+                                 QStringLiteral("Batch: run only slice i of n of the trial list."),
+                                 QStringLiteral("i/n"));
+  const QCommandLineOption merge(
+      QStringLiteral("merge"),
+      QStringLiteral("Merge the batch folders given as arguments into --out."));
+  cli.addOptions({headless, scenario, out, seed, duration, set, plugin_path, list, params, quiet,
+                  batch, scenarios, trials, jobs, shard, merge});
   if (!cli.parse(QCoreApplication::arguments())) {
     std::fprintf(stderr, "teleop-console: error: %s\n(see --help)\n", qPrintable(cli.errorText()));
     return 2;
@@ -93,6 +123,23 @@ int main(int argc, char** argv) {
     std::printf("teleop-console %s\nCopyright (C) 2026 The Teleop Console developers.\n", TELEOP_VERSION);
     return 0;
   }
+  QStringList command;
+  for (int i = 0; i < argc; ++i) command << QString::fromLocal8Bit(argv[i]);
+  if (cli.isSet(merge)) {
+    teleop::app::MergeOptions mo;
+    mo.inputs = cli.positionalArguments();
+    mo.out_dir = cli.value(out);
+    mo.quiet = cli.isSet(quiet);
+    mo.command = command;
+    return teleop::app::run_merge(mo);
+  }
+  for (const auto* o : {&scenarios, &trials, &jobs, &shard}) {
+    if (!cli.isSet(batch) && cli.isSet(*o)) {
+      std::fprintf(stderr, "teleop-console: error: --%s needs --batch (see --help)\n",
+                   qPrintable(o->names().first()));
+      return 2;
+    }
+  }
   if (!cli.positionalArguments().isEmpty()) {
     std::fprintf(stderr, "teleop-console: error: unexpected argument '%s' (see --help)\n",
                  qPrintable(cli.positionalArguments().first()));
@@ -101,12 +148,34 @@ int main(int argc, char** argv) {
   if (cli.isSet(list)) return teleop::app::list_plugins(cli.values(plugin_path));
   if (cli.isSet(params)) return teleop::app::print_parameter_reference(cli.values(plugin_path));
 
+  const auto optional_value = [&](const QCommandLineOption& o) {
+    return cli.isSet(o) ? std::optional<QString>(cli.value(o)) : std::nullopt;
+  };
+  if (cli.isSet(batch)) {
+    teleop::app::BatchOptions bo;
+    bo.scenarios = cli.value(scenarios);
+    if (cli.isSet(trials)) bo.trials = cli.value(trials);
+    bo.jobs = cli.value(jobs);
+    bo.out_dir = cli.value(out);
+    bo.shard = cli.value(shard);
+    bo.base_seed = optional_value(seed);
+    bo.duration = optional_value(duration);
+    bo.sets = cli.values(set);
+    bo.plugin_dirs = cli.values(plugin_path);
+    bo.quiet = cli.isSet(quiet);
+    bo.command = command;
+    if (cli.isSet(scenario)) {
+      std::fprintf(stderr, "teleop-console: error: --batch takes --scenarios, not --scenario\n");
+      return 2;
+    }
+    return teleop::app::run_batch(bo);
+  }
+
   teleop::app::HeadlessOptions opt;
   opt.scenario = cli.value(scenario);
   opt.out_dir = cli.value(out);
-  if (cli.isSet(seed)) opt.sets << QStringLiteral("seed=") + cli.value(seed);
-  if (cli.isSet(duration)) opt.sets << QStringLiteral("duration=") + cli.value(duration);
-  opt.sets << cli.values(set);
+  opt.sets =
+      teleop::app::run_overrides(optional_value(seed), optional_value(duration), cli.values(set));
   opt.plugin_dirs = cli.values(plugin_path);
   opt.quiet = cli.isSet(quiet);
 

@@ -1,0 +1,207 @@
+// --merge: combines batch output folders (typically the shards of one batch) into one.
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "batch_manifest.h"
+#include "batch_run.h"
+
+namespace fs = std::filesystem;
+
+namespace teleop::app {
+
+namespace {
+
+struct Input {
+  QString dir;
+  Manifest manifest;
+  std::vector<ResultsRow> rows;
+  std::map<std::pair<std::string, std::uint64_t>, std::optional<double>> wall;
+};
+
+QString file_in(const QString& dir, const char* name) {
+  return QDir(dir).filePath(QString::fromLatin1(name));
+}
+
+std::string read_input(const QString& path) {
+  try {
+    return read_text_file(path.toStdString());
+  } catch (const std::exception& e) {
+    throw BatchInputError(e.what());
+  }
+}
+
+Input read_input_dir(const QString& dir) {
+  Input in;
+  in.dir = dir;
+  in.manifest = read_manifest(file_in(dir, "batch.json"));
+  try {
+    const QString results = file_in(dir, "results.csv"), timing = file_in(dir, "timing.csv");
+    in.rows = parse_results_csv(read_input(results), results.toStdString());
+    for (auto& [key, w] : parse_timing_csv(read_input(timing), timing.toStdString())) {
+      in.wall[key] = w;
+    }
+  } catch (const BatchInputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw BatchInputError(e.what());
+  }
+  return in;
+}
+
+QStringList stems_of(const Manifest& m) {
+  QStringList s;
+  for (const auto& x : m.scenarios) s << x.stem;
+  return s;
+}
+
+// Refuses inputs that are not slices of the same batch.
+void check_compatible(const Input& a, const Input& b) {
+  const QString fa = file_in(a.dir, "batch.json"), fb = file_in(b.dir, "batch.json");
+  auto refuse = [&](const QString& what, const QString& va, const QString& vb) {
+    throw BatchInputError(QStringLiteral("cannot merge: %1 and %2 have different %3 (%4 vs %5)")
+                              .arg(fa, fb, what, va, vb)
+                              .toStdString());
+  };
+  const QString sa = stems_of(a.manifest).join(','), sb = stems_of(b.manifest).join(',');
+  if (sa != sb) refuse(QStringLiteral("scenario lists"), sa, sb);
+  if (a.manifest.trials != b.manifest.trials) {
+    refuse(QStringLiteral("trial counts"), QString::number(a.manifest.trials),
+           QString::number(b.manifest.trials));
+  }
+  if (a.manifest.base_seed != b.manifest.base_seed) {
+    refuse(QStringLiteral("base seeds"), QString::number(a.manifest.base_seed),
+           QString::number(b.manifest.base_seed));
+  }
+  const QString oa = a.manifest.overrides.join(' '), ob = b.manifest.overrides.join(' ');
+  if (oa != ob) refuse(QStringLiteral("overrides"), oa, ob);
+  for (size_t i = 0; i < a.manifest.scenarios.size(); ++i) {
+    const auto &x = a.manifest.scenarios[i], &y = b.manifest.scenarios[i];
+    if (x.sha256 != y.sha256) refuse(QStringLiteral("%1 files").arg(x.stem), x.sha256, y.sha256);
+  }
+}
+
+TrialResult load_trial(const Input& in, const ResultsRow& row, int scenario_index) {
+  TrialResult r;
+  r.scenario_index = scenario_index;
+  r.scenario = row.scenario;
+  r.trial = row.trial;
+  r.seed = row.seed;
+  r.outcome = row.outcome;
+  const auto w = in.wall.find({row.scenario, row.seed});
+  if (w != in.wall.end()) r.wall_seconds = w->second;
+  const QString dir = QDir(in.dir).filePath(
+      QStringLiteral("trials/%1/seed-%2").arg(QString::fromStdString(row.scenario)).arg(row.seed));
+  if (row.outcome == "error") {
+    r.error = read_input(QDir(dir).filePath(QStringLiteral("error.txt")));
+    while (!r.error.empty() && r.error.back() == '\n') r.error.pop_back();
+  } else {
+    const QString metrics = QDir(dir).filePath(QStringLiteral("metrics.json"));
+    try {
+      r.metrics = parse_metrics_json(read_input(metrics)).metrics;
+    } catch (const BatchInputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw BatchInputError(metrics.toStdString() + ": " + e.what());
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
+int run_merge(const MergeOptions& opt) {
+  std::vector<Input> inputs;
+  std::vector<TrialResult> results;
+  std::vector<size_t> source;  // input index of each result
+  const QString out = opt.out_dir;
+  try {
+    if (opt.inputs.isEmpty()) throw BatchInputError("--merge needs at least one folder");
+    if (out.isEmpty()) throw BatchInputError("--merge needs --out OUT");
+    const QString out_abs = QFileInfo(out).absoluteFilePath();
+    std::map<std::pair<std::string, std::uint64_t>, QString> owner;
+    for (const QString& dir : opt.inputs) {
+      if (QFileInfo(dir).absoluteFilePath() == out_abs) {
+        throw BatchInputError(("--out " + out + " is also an input folder").toStdString());
+      }
+      inputs.push_back(read_input_dir(dir));
+      const Input& in = inputs.back();
+      if (inputs.size() > 1) check_compatible(inputs.front(), in);
+      const QStringList stems = stems_of(in.manifest);
+      const QString csv = file_in(dir, "results.csv");
+      for (const ResultsRow& row : in.rows) {
+        const auto idx = stems.indexOf(QString::fromStdString(row.scenario));
+        if (idx < 0) {
+          throw BatchInputError(csv.toStdString() + ": scenario '" + row.scenario +
+                                "' is not in its batch.json");
+        }
+        const auto [it, fresh] = owner.emplace(std::make_pair(row.scenario, row.seed), csv);
+        if (!fresh) {
+          throw BatchInputError(("cannot merge: trial " + QString::fromStdString(row.scenario) +
+                                 " seed " + QString::number(row.seed) + " is in both " +
+                                 it->second + " and " + csv)
+                                    .toStdString());
+        }
+        results.push_back(load_trial(in, row, static_cast<int>(idx)));
+        source.push_back(inputs.size() - 1);
+      }
+    }
+  } catch (const std::exception& e) {
+    print_console_error(QStringLiteral("error: ") + QString::fromStdString(e.what()));
+    return 2;
+  }
+
+  const Manifest& first = inputs.front().manifest;
+  BatchInfo info;
+  for (const QString& s : stems_of(first)) info.scenarios.push_back(s.toStdString());
+  info.trials = first.trials;
+  info.base_seed = first.base_seed;
+  info.version = first.version.toStdString();
+  Manifest m = first;
+  m.kind = QStringLiteral("merge");
+  m.command = opt.command;
+  m.shard.reset();
+  m.jobs = 0;
+  m.trial_list.clear();
+  bool failed = false;
+  try {
+    QDir().mkpath(out);
+    for (size_t i = 0; i < results.size(); ++i) {
+      const TrialResult& r = results[i];
+      const QString rel =
+          QStringLiteral("trials/%1/seed-%2").arg(QString::fromStdString(r.scenario)).arg(r.seed);
+      const fs::path to = QDir(out).filePath(rel).toStdString();
+      fs::remove_all(to);
+      fs::create_directories(to);
+      const fs::path from = QDir(inputs[source[i]].dir).filePath(rel).toStdString();
+      fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+      failed = failed || r.outcome == "error" || r.outcome == "interrupted";
+    }
+    write_batch_tables(out, info, results);
+    for (const TrialResult& r : results)
+      m.trial_list.push_back({r.scenario_index, r.trial, r.seed, 0});
+    for (const Input& in : inputs) m.merged_from << QFileInfo(in.dir).absoluteFilePath();
+    write_manifest(QDir(out).filePath(QStringLiteral("batch.json")), m);
+  } catch (const std::exception& e) {
+    print_console_error(QStringLiteral("error: ") + QString::fromStdString(e.what()));
+    return 2;
+  }
+  const size_t expected = first.scenarios.size() * static_cast<size_t>(first.trials);
+  if (results.size() < expected && !opt.quiet) {
+    print_console_error(QStringLiteral("warning: merged %1 of the batch's %2 trials")
+                            .arg(results.size())
+                            .arg(expected));
+  }
+  if (!opt.quiet) {
+    std::printf("merged     %zu trial(s) from %lld folder(s)\nresults    %s\n", results.size(),
+                static_cast<long long>(inputs.size()),
+                qPrintable(QFileInfo(QDir(out).filePath("results.csv")).absoluteFilePath()));
+  }
+  make_report(out, opt.quiet);
+  return failed ? 1 : 0;
+}
+
+}  // namespace teleop::app

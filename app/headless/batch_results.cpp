@@ -1,0 +1,286 @@
+#include "batch_results.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include "teleop/engine/run_writer.h"
+
+namespace teleop::app {
+
+namespace {
+
+// Minimal reader for the flat-ish JSON objects the engine writes (metrics.json).
+class JsonReader {
+ public:
+  explicit JsonReader(const std::string& text) : s_(text) {}
+
+  void parse_document(ParsedMetrics& out) {
+    skip_ws();
+    parse_object("", out);
+    skip_ws();
+    if (i_ != s_.size()) fail("trailing characters");
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& what) const {
+    throw std::runtime_error("metrics.json: " + what + " at offset " + std::to_string(i_));
+  }
+  void skip_ws() {
+    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\n' || s_[i_] == '\r' || s_[i_] == '\t'))
+      ++i_;
+  }
+  void expect(char c) {
+    skip_ws();
+    if (i_ >= s_.size() || s_[i_] != c) fail(std::string("expected '") + c + "'");
+    ++i_;
+  }
+  std::string parse_string() {
+    expect('"');
+    std::string o;
+    while (i_ < s_.size() && s_[i_] != '"') {
+      if (s_[i_] == '\\' && i_ + 1 < s_.size()) {
+        const char e = s_[++i_];
+        if (e == 'u') {  // \uXXXX: kept as '?' (keys and outcomes are ASCII)
+          i_ += 4;
+          o += '?';
+        } else {
+          o += e == 'n' ? '\n' : e == 't' ? '\t' : e;
+        }
+        ++i_;
+      } else {
+        o += s_[i_++];
+      }
+    }
+    if (i_ >= s_.size()) fail("unterminated string");
+    ++i_;
+    return o;
+  }
+  bool literal(const char* word) {
+    const std::string w(word);
+    if (s_.compare(i_, w.size(), w) != 0) return false;
+    i_ += w.size();
+    return true;
+  }
+  void parse_object(const std::string& prefix, ParsedMetrics& out, bool keep = true) {
+    expect('{');
+    skip_ws();
+    if (i_ < s_.size() && s_[i_] == '}') {
+      ++i_;
+      return;
+    }
+    for (;;) {
+      const std::string key = parse_string();
+      expect(':');
+      parse_value(prefix.empty() ? key : prefix + "." + key, out, keep);
+      skip_ws();
+      if (i_ < s_.size() && s_[i_] == ',') {
+        ++i_;
+        continue;
+      }
+      expect('}');
+      return;
+    }
+  }
+  void parse_value(const std::string& key, ParsedMetrics& out, bool keep) {
+    skip_ws();
+    if (i_ >= s_.size()) fail("unexpected end");
+    const char c = s_[i_];
+    if (c == '{') return parse_object(key, out, keep);
+    if (c == '[') {
+      ++i_;
+      skip_ws();
+      if (i_ < s_.size() && s_[i_] == ']') {
+        ++i_;
+        return;
+      }
+      for (;;) {
+        ParsedMetrics ignored;
+        parse_value("", ignored, false);
+        skip_ws();
+        if (i_ < s_.size() && s_[i_] == ',') {
+          ++i_;
+          continue;
+        }
+        expect(']');
+        return;
+      }
+    }
+    if (c == '"') {
+      const std::string v = parse_string();
+      if (keep && key == "outcome") out.outcome = v;
+      return;
+    }
+    if (literal("true") || literal("false")) return;
+    if (literal("null")) return add(key, std::nullopt, out, keep);
+    double x = 0.0;
+    const auto [p, ec] = std::from_chars(s_.data() + i_, s_.data() + s_.size(), x);
+    if (ec != std::errc()) fail("bad value for '" + key + "'");
+    i_ = static_cast<size_t>(p - s_.data());
+    add(key, x, out, keep);
+  }
+  static void add(const std::string& key, std::optional<double> x, ParsedMetrics& out, bool keep) {
+    if (!keep) return;
+    if (key == "wall_seconds") out.wall_seconds = x;
+    const auto& ex = excluded_metric_keys();
+    if (std::find(ex.begin(), ex.end(), key) != ex.end()) return;
+    out.metrics.emplace_back(key, x);
+  }
+
+  const std::string& s_;
+  size_t i_ = 0;
+};
+
+double parse_double(const std::string& t) {  // locale-independent
+  double x = 0.0;
+  const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), x);
+  if (ec != std::errc() || p != t.data() + t.size()) throw std::invalid_argument("bad number");
+  return x;
+}
+
+std::vector<std::string> split_csv_line(const std::string& line) {
+  std::vector<std::string> cells;
+  std::string cell;
+  std::istringstream in(line);
+  while (std::getline(in, cell, ',')) cells.push_back(cell);
+  if (!line.empty() && line.back() == ',') cells.emplace_back();
+  return cells;
+}
+
+template <typename Row>
+std::vector<Row> parse_rows(const std::string& text, const std::string& name,
+                            const std::string& header_start, size_t min_cells,
+                            Row (*make)(const std::vector<std::string>&)) {
+  std::vector<Row> rows;
+  std::istringstream in(text);
+  std::string line;
+  int n = 0;
+  while (std::getline(in, line)) {
+    ++n;
+    if (n == 1) {
+      if (line.rfind(header_start, 0) != 0) {
+        throw std::runtime_error(name + ":1: expected a header starting '" + header_start + "'");
+      }
+      continue;
+    }
+    if (line.empty()) continue;
+    const auto cells = split_csv_line(line);
+    try {
+      if (cells.size() < min_cells) throw std::invalid_argument("too few columns");
+      rows.push_back(make(cells));
+    } catch (const std::exception& e) {
+      throw std::runtime_error(name + ":" + std::to_string(n) + ": malformed row (" + e.what() +
+                               ")");
+    }
+  }
+  if (n == 0) throw std::runtime_error(name + ": empty file");
+  return rows;
+}
+
+}  // namespace
+
+const std::vector<std::string>& excluded_metric_keys() {
+  static const std::vector<std::string> keys = {"seed", "wall_seconds", "real_time_factor",
+                                                "human_mean_N", "human_peak_N"};
+  return keys;
+}
+
+ParsedMetrics parse_metrics_json(const std::string& text) {
+  ParsedMetrics out;
+  JsonReader(text).parse_document(out);
+  return out;
+}
+
+void sort_results(std::vector<TrialResult>& results) {
+  std::stable_sort(results.begin(), results.end(), [](const TrialResult& a, const TrialResult& b) {
+    return a.scenario_index != b.scenario_index ? a.scenario_index < b.scenario_index
+                                                : a.seed < b.seed;
+  });
+}
+
+std::vector<std::string> metric_columns(const std::vector<TrialResult>& results) {
+  std::vector<std::string> cols;
+  std::set<std::string> seen;
+  for (const auto& r : results) {
+    for (const auto& [k, v] : r.metrics) {
+      if (seen.insert(k).second) cols.push_back(k);
+    }
+  }
+  return cols;
+}
+
+std::string format_number(std::optional<double> x) {
+  if (!x || !std::isfinite(*x)) return {};
+  char buf[40];
+  return std::string(buf, format_log_number(*x, buf));
+}
+
+std::string results_csv(const std::vector<TrialResult>& results) {
+  const auto cols = metric_columns(results);
+  std::string s = "scenario,trial,seed,outcome";
+  for (const auto& c : cols) s += "," + c;
+  s += "\n";
+  for (const auto& r : results) {
+    s +=
+        r.scenario + "," + std::to_string(r.trial) + "," + std::to_string(r.seed) + "," + r.outcome;
+    for (const auto& c : cols) {
+      const auto it = std::find_if(r.metrics.begin(), r.metrics.end(),
+                                   [&](const MetricEntry& m) { return m.first == c; });
+      s += "," + (it == r.metrics.end() ? std::string() : format_number(it->second));
+    }
+    s += "\n";
+  }
+  return s;
+}
+
+std::string timing_csv(const std::vector<TrialResult>& results) {
+  std::string s = "scenario,seed,wall_seconds\n";
+  for (const auto& r : results) {
+    s += r.scenario + "," + std::to_string(r.seed) + "," + format_number(r.wall_seconds) + "\n";
+  }
+  return s;
+}
+
+std::vector<ResultsRow> parse_results_csv(const std::string& text, const std::string& name) {
+  return parse_rows<ResultsRow>(text, name, "scenario,trial,seed,outcome", 4,
+                                [](const std::vector<std::string>& c) {
+                                  ResultsRow r;
+                                  r.scenario = c[0];
+                                  r.trial = std::stoi(c[1]);
+                                  r.seed = std::stoull(c[2]);
+                                  r.outcome = c[3];
+                                  return r;
+                                });
+}
+
+std::vector<std::pair<std::pair<std::string, std::uint64_t>, std::optional<double>>>
+parse_timing_csv(const std::string& text, const std::string& name) {
+  using Row = std::pair<std::pair<std::string, std::uint64_t>, std::optional<double>>;
+  return parse_rows<Row>(text, name, "scenario,seed,wall_seconds", 2,
+                         [](const std::vector<std::string>& c) {
+                           Row r{{c[0], std::stoull(c[1])}, std::nullopt};
+                           if (c.size() > 2 && !c[2].empty()) r.second = parse_double(c[2]);
+                           return r;
+                         });
+}
+
+std::string read_text_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_text_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) throw std::runtime_error(path + ": cannot write");
+}
+
+}  // namespace teleop::app

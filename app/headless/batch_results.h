@@ -1,0 +1,84 @@
+#pragma once
+/// \file Batch results: one TrialResult per trial, read from the trial's metrics.json, and the
+/// deterministic tables written from them (results.csv, timing.csv). Qt-free.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace teleop::app {
+
+/// A metric as read from metrics.json: key (nested objects flattened as "a.b") and value
+/// (nullopt for JSON null).
+using MetricEntry = std::pair<std::string, std::optional<double>>;
+
+/// What one trial produced.
+struct TrialResult {
+  int scenario_index = 0;  ///< position of the scenario in the batch's --scenarios list
+  std::string scenario;    ///< scenario file stem
+  int trial = 0;           ///< k, 0-based index within the scenario (seed = base + k)
+  std::uint64_t seed = 0;
+  std::string outcome;                 ///< metrics.json's outcome, or "error" when the trial threw
+  std::string error;                   ///< the message when outcome == "error"
+  std::vector<MetricEntry> metrics;    ///< per-trial metrics, in metrics.json order
+  std::optional<double> wall_seconds;  ///< loop wall time (timing.csv only)
+};
+
+/// Keys of metrics.json that are not results.csv columns: wall-clock dependent values and
+/// per-run constants (the seed, already a column; the freehand reference figures).
+const std::vector<std::string>& excluded_metric_keys();
+
+/// The parts of a metrics.json document a batch uses.
+struct ParsedMetrics {
+  std::string outcome;                 ///< "outcome" (empty when absent)
+  std::optional<double> wall_seconds;  ///< "wall_seconds"
+  std::vector<MetricEntry> metrics;    ///< every other numeric or null value, in order,
+                                       ///< without excluded_metric_keys()
+};
+
+/// Parses metrics.json text (a JSON object; nested objects are flattened with '.', arrays,
+/// strings and booleans are skipped). Throws std::runtime_error on malformed JSON.
+ParsedMetrics parse_metrics_json(const std::string& text);
+
+/// Sorts results by scenario order, then seed.
+void sort_results(std::vector<TrialResult>& results);
+
+/// Metric column names: the union of every result's metric keys, in first-seen order over
+/// the (sorted) results.
+std::vector<std::string> metric_columns(const std::vector<TrialResult>& results);
+
+/// Formats a number as the CSV logs do (teleop::format_log_number); "" for nullopt or
+/// non-finite values.
+std::string format_number(std::optional<double> x);
+
+/// results.csv text: `scenario,trial,seed,outcome,<metric columns>`, one row per result.
+std::string results_csv(const std::vector<TrialResult>& results);
+
+/// timing.csv text: `scenario,seed,wall_seconds`.
+std::string timing_csv(const std::vector<TrialResult>& results);
+
+/// One row of a results.csv as read back by --merge.
+struct ResultsRow {
+  std::string scenario;
+  int trial = 0;
+  std::uint64_t seed = 0;
+  std::string outcome;
+};
+
+/// Parses results.csv text (only the first four columns). Throws std::runtime_error naming
+/// `name` and the line on malformed input.
+std::vector<ResultsRow> parse_results_csv(const std::string& text, const std::string& name);
+
+/// Parses timing.csv text into (scenario, seed, wall seconds) rows; throws like
+/// parse_results_csv().
+std::vector<std::pair<std::pair<std::string, std::uint64_t>, std::optional<double>>>
+parse_timing_csv(const std::string& text, const std::string& name);
+
+/// Reads a whole file; throws std::runtime_error naming it when it cannot be read.
+std::string read_text_file(const std::string& path);
+
+/// Writes a whole file; throws std::runtime_error naming it on failure.
+void write_text_file(const std::string& path, const std::string& text);
+
+}  // namespace teleop::app

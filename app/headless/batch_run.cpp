@@ -1,0 +1,252 @@
+#include "batch_run.h"
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QFileInfo>
+#include <atomic>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "batch_manifest.h"
+#include "batch_plan.h"
+#include "headless_run.h"
+#include "progress.h"
+#include "report_tool.h"
+#include "run_loop.h"
+#include "teleop/engine/scenario.h"
+#include "teleop/engine/session.h"
+#include "teleop/host/plugin_host.h"
+
+namespace fs = std::filesystem;
+
+namespace teleop::app {
+
+namespace {
+
+int parse_count(const QString& text, const char* option) {
+  bool ok = false;
+  const int n = text.toInt(&ok);
+  if (!ok || n < 1) {
+    throw BatchInputError(std::string(option) + " '" + text.toStdString() +
+                          "': expected an integer >= 1");
+  }
+  return n;
+}
+
+std::vector<std::string> to_std(const QStringList& l) {
+  std::vector<std::string> v;
+  for (const QString& s : l) v.push_back(s.toStdString());
+  return v;
+}
+
+// Everything a batch needs, checked before any trial runs.
+struct Plan {
+  std::vector<BatchScenario> scenarios;
+  int trials = 1, jobs = 1;
+  std::uint64_t base_seed = 1;
+  std::optional<Shard> shard;
+  QStringList overrides;  // duration + --set, without the seed
+  std::vector<PlannedTrial> trials_list;
+  std::vector<Scenario> loaded;  // one per planned trial
+};
+
+Plan make_plan(const BatchOptions& opt, const BlockRegistry& registry) {
+  Plan p;
+  p.trials = parse_count(opt.trials, "--trials");
+  p.jobs = opt.jobs.isEmpty() ? static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))
+                              : parse_count(opt.jobs, "--jobs");
+  if (opt.base_seed) {
+    bool ok = false;
+    p.base_seed = opt.base_seed->toULongLong(&ok);
+    if (!ok)
+      throw BatchInputError("--seed '" + opt.base_seed->toStdString() +
+                            "': expected a non-negative integer (the base seed)");
+  }
+  for (const QString& s : opt.sets) {
+    if (s.trimmed().startsWith(QStringLiteral("seed="))) {
+      throw BatchInputError("--set " + s.toStdString() +
+                            ": in batch mode trial k runs with seed BASE + k; use --seed BASE");
+    }
+  }
+  if (!opt.shard.isEmpty()) p.shard = parse_shard(opt.shard);
+  p.scenarios = resolve_scenario_list(opt.scenarios);
+  p.overrides = run_overrides(std::nullopt, opt.duration, opt.sets);
+  p.trials_list = plan_trials(static_cast<int>(p.scenarios.size()), p.trials, p.base_seed,
+                              p.shard.value_or(Shard{}));
+  // Every trial's scenario, loaded exactly as `--headless --scenario F --seed S` would load it.
+  try {
+    for (const PlannedTrial& t : p.trials_list) {
+      const QStringList o = run_overrides(QString::number(t.seed), opt.duration, opt.sets);
+      p.loaded.push_back(
+          load_scenario(p.scenarios[static_cast<size_t>(t.scenario_index)].path.toStdString(),
+                        to_std(o), registry));
+    }
+  } catch (const std::exception& e) {
+    throw BatchInputError(e.what());
+  }
+  return p;
+}
+
+QString trial_dir(const QString& out, const QString& stem, std::uint64_t seed) {
+  return QDir(out).filePath(QStringLiteral("trials/%1/seed-%2").arg(stem).arg(seed));
+}
+
+void run_trial(const Scenario& scenario, const BlockRegistry& registry,
+               const std::string& resource_dir, const std::string& dir, TrialResult& r) {
+  std::error_code ec;
+  fs::remove_all(dir, ec);  // no stale files from an earlier batch in the same folder
+  try {
+    Session session(scenario, registry, resource_dir);
+    RunWriter writer(dir, scenario);
+    r.wall_seconds = run_session(session, writer, /*async=*/false);
+    ParsedMetrics m = parse_metrics_json(read_text_file(dir + "/metrics.json"));
+    r.outcome = m.outcome;
+    r.metrics = std::move(m.metrics);
+  } catch (const std::exception& e) {
+    r.outcome = "error";
+    r.error = e.what();
+    r.metrics.clear();
+    r.wall_seconds.reset();
+    fs::create_directories(dir, ec);
+    try {
+      write_text_file(dir + "/error.txt", r.error + "\n");
+    } catch (const std::exception&) {  // the message is in summary.json anyway
+    }
+  }
+}
+
+std::optional<double> metric(const TrialResult& r, const std::string& key) {
+  for (const auto& [k, v] : r.metrics) {
+    if (k == key) return v;
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+void print_console_error(const QString& text) {
+  std::fprintf(stderr, "teleop-console: %s\n", qPrintable(text));
+}
+
+void write_batch_tables(const QString& dir, const BatchInfo& info,
+                        std::vector<TrialResult>& results) {
+  sort_results(results);
+  const std::string d = dir.toStdString();
+  write_text_file(d + "/results.csv", results_csv(results));
+  write_text_file(d + "/timing.csv", timing_csv(results));
+  write_text_file(d + "/summary.json", summary_json(info, results));
+}
+
+void make_report(const QString& dir, bool quiet) {
+  QString why;
+  if (!run_report_tool(dir, why)) {
+    if (!quiet) print_console_error(QStringLiteral("warning: no report: ") + why);
+  } else if (!quiet) {
+    std::printf("report     %s\n", qPrintable(QDir(dir).filePath(QStringLiteral("report.html"))));
+  }
+}
+
+int run_batch(const BatchOptions& opt) {
+  host::PluginHost host;
+  BlockRegistry registry;
+  Plan plan;
+  std::vector<ManifestScenario> described;
+  const QString out = opt.out_dir.isEmpty() ? QStringLiteral("results/batch") : opt.out_dir;
+  try {
+    load_plugins(host, registry, opt.plugin_dirs, !opt.quiet);
+    plan = make_plan(opt, registry);
+    for (const auto& s : plan.scenarios) described.push_back(describe_scenario(s));
+    if (!QDir().mkpath(out)) throw BatchInputError((out + ": cannot create").toStdString());
+  } catch (const std::exception& e) {
+    print_console_error(QStringLiteral("error: ") + QString::fromStdString(e.what()));
+    return 2;
+  }
+
+  const std::string resource_dir = host::resource_dir().toStdString();
+  const size_t n = plan.trials_list.size();
+  std::vector<TrialResult> trial_results(n);
+  std::vector<char> done(n, 0);
+  std::atomic<size_t> next{0};
+  Progress progress(static_cast<int>(n), Progress::auto_mode(opt.quiet));
+  install_interrupt_handler();
+  auto worker = [&] {
+    for (;;) {
+      if (interrupt_requested()) return;
+      const size_t i = next.fetch_add(1);
+      if (i >= n) return;
+      const PlannedTrial& t = plan.trials_list[i];
+      const BatchScenario& s = plan.scenarios[static_cast<size_t>(t.scenario_index)];
+      TrialResult& r = trial_results[i];
+      r.scenario_index = t.scenario_index;
+      r.scenario = s.stem.toStdString();
+      r.trial = t.trial;
+      r.seed = t.seed;
+      run_trial(plan.loaded[i], registry, resource_dir,
+                trial_dir(out, s.stem, t.seed).toStdString(), r);
+      done[i] = 1;
+      if (r.outcome == "error")
+        progress.message("trial " + r.scenario + " seed " + std::to_string(r.seed) +
+                         ": error: " + r.error);
+      progress.trial_done(s.token.toStdString(), t.seed, r.outcome, metric(r, "md_N"));
+    }
+  };
+  std::vector<std::thread> threads;
+  const int jobs = std::min<int>(plan.jobs, static_cast<int>(std::max<size_t>(n, 1)));
+  for (int j = 0; j < jobs; ++j) threads.emplace_back(worker);
+  for (auto& th : threads) th.join();
+  progress.finish();
+
+  std::vector<TrialResult> results;
+  bool failed = false;
+  for (size_t i = 0; i < n; ++i) {
+    if (!done[i]) continue;
+    failed =
+        failed || trial_results[i].outcome == "error" || trial_results[i].outcome == "interrupted";
+    results.push_back(std::move(trial_results[i]));
+  }
+  const bool interrupted = interrupt_requested() || results.size() < n;
+
+  BatchInfo info;
+  for (const auto& s : plan.scenarios) info.scenarios.push_back(s.stem.toStdString());
+  info.trials = plan.trials;
+  info.base_seed = plan.base_seed;
+  if (plan.shard)
+    info.shard = std::to_string(plan.shard->index) + "/" + std::to_string(plan.shard->count);
+  info.version = QCoreApplication::applicationVersion().toStdString();
+
+  Manifest m;
+  m.command = opt.command;
+  m.version = QCoreApplication::applicationVersion();
+  m.scenarios = described;
+  m.trials = plan.trials;
+  m.base_seed = plan.base_seed;
+  if (info.shard) m.shard = QString::fromStdString(*info.shard);
+  m.jobs = plan.jobs;
+  m.overrides = plan.overrides;
+  for (size_t i = 0; i < n; ++i) {
+    if (done[i]) m.trial_list.push_back(plan.trials_list[i]);
+  }
+  try {
+    write_batch_tables(out, info, results);
+    write_manifest(QDir(out).filePath(QStringLiteral("batch.json")), m);
+  } catch (const std::exception& e) {
+    print_console_error(QStringLiteral("error: ") + QString::fromStdString(e.what()));
+    return 2;
+  }
+  if (!opt.quiet) {
+    std::printf("batch      %zu of %zu trial(s)%s\nresults    %s\n", results.size(), n,
+                interrupted ? " (interrupted)" : "",
+                qPrintable(QFileInfo(QDir(out).filePath("results.csv")).absoluteFilePath()));
+  }
+  if (interrupted) {
+    print_console_error(QStringLiteral("interrupted: %1 of %2 trial(s) written, no report")
+                            .arg(results.size())
+                            .arg(n));
+  } else {
+    make_report(out, opt.quiet);
+  }
+  return failed || interrupted ? 1 : 0;
+}
+
+}  // namespace teleop::app

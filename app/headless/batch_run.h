@@ -1,0 +1,57 @@
+#pragma once
+/// \file Batch mode: seeded trials of several scenarios on worker threads, then results.csv,
+/// timing.csv, summary.json, batch.json and the report; and --merge of shard folders
+/// (docs/batch.md).
+#include <QString>
+#include <QStringList>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "batch_results.h"
+#include "batch_summary.h"
+
+namespace teleop::app {
+
+/// Options of `--headless --batch` (from the command line, unvalidated).
+struct BatchOptions {
+  QString scenarios;  ///< --scenarios A,B,...
+  QString trials = QStringLiteral("1");
+  QString jobs;                      ///< empty: one per hardware thread
+  QString out_dir;                   ///< empty: results/batch
+  QString shard;                     ///< empty: the whole list
+  std::optional<QString> base_seed;  ///< --seed (default 1)
+  std::optional<QString> duration;   ///< --duration
+  QStringList sets;                  ///< --set overrides
+  QStringList plugin_dirs;
+  bool quiet = false;
+  QStringList command;  ///< the full command line, for batch.json
+};
+
+/// Runs a batch. Returns 0 when every trial ran (whatever its outcome), 1 when a trial had
+/// outcome "error" or the batch was interrupted (SIGINT), 2 on bad input (nothing written).
+int run_batch(const BatchOptions& options);
+
+/// Options of `--merge DIR... --out OUT`.
+struct MergeOptions {
+  QStringList inputs;
+  QString out_dir;
+  bool quiet = false;
+  QStringList command;
+};
+
+/// Merges batch output folders (shards) into `out_dir`. Returns 0, 1 (a trial with outcome
+/// "error"), or 2 (mismatched or overlapping inputs; nothing written).
+int run_merge(const MergeOptions& options);
+
+/// Writes results.csv, timing.csv and summary.json of `results` (sorted here) into `dir`.
+void write_batch_tables(const QString& dir, const BatchInfo& info,
+                        std::vector<TrialResult>& results);
+
+/// Runs teleop-report on `dir` and warns on stderr when it is missing or fails (unless quiet).
+void make_report(const QString& dir, bool quiet);
+
+/// Prints "teleop-console: <text>" on stderr.
+void print_console_error(const QString& text);
+
+}  // namespace teleop::app
