@@ -6,6 +6,7 @@ extern "C" {  // hersheyfont.h is a C header without its own extern "C"
 
 #include <algorithm>
 #include <memory>
+#include <mutex>
 
 #include "teleop/core/param.h"
 
@@ -22,10 +23,22 @@ Vec2 Stroke::at(double s) const noexcept {
   return points[i - 1] + u * (points[i] - points[i - 1]);
 }
 
+namespace {
+// libhersheyfont is not documented as thread-safe (it reads the font path from the environment
+// and parses the .jhf file with stdio); batch mode builds sessions on several threads, so
+// loading is serialized. The loaded font is private memory: reading glyphs needs no lock.
+std::mutex g_hershey_mutex;
+
+hershey_font* load_font_locked(const std::string& font) {
+  const std::lock_guard lock(g_hershey_mutex);
+  return hershey_font_load(font.c_str());
+}
+}  // namespace
+
 TextLayout layout_hershey_text(const std::string& text, const std::string& font,
                                double letter_height) {
   if (text.empty()) throw ConfigError("parameter 'text': the text to write is empty");
-  std::unique_ptr<hershey_font, decltype(&hershey_font_free)> hf(hershey_font_load(font.c_str()),
+  std::unique_ptr<hershey_font, decltype(&hershey_font_free)> hf(load_font_locked(font),
                                                                  &hershey_font_free);
   if (!hf) {
     throw ConfigError("parameter 'font': cannot load Hershey font '" + font +
