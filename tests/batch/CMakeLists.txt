@@ -1,0 +1,44 @@
+# Batch mode (issue 5, docs/batch.md): the statistics as unit tests, the command line as cmake -P
+# scripts that drive teleop-console (like tests/cli).
+add_executable(batch_tests batch_tables_test.cpp)
+target_link_libraries(batch_tests PRIVATE teleop_batch_tables GTest::gtest_main)
+gtest_discover_tests(batch_tests DISCOVERY_TIMEOUT 60)
+
+set(exe $<TARGET_FILE:teleop-console>)
+set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
+set(scn ${PROJECT_SOURCE_DIR}/resources/scenarios)
+
+# Multi-step checks (J=1 vs J=2, batch trial vs single run, shards + merge, prefixes).
+function(batch_check name)
+  add_test(NAME batch.${name}
+    COMMAND ${CMAKE_COMMAND} -DEXE=${exe} -DOUT=${out}/${name} -DSCN=${scn} -DMODE=${name}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_batch.cmake)
+  set_tests_properties(batch.${name} PROPERTIES TIMEOUT 60)
+endfunction()
+batch_check(jobs_identical)
+batch_check(trial_equals_single_run)
+batch_check(shards_merge_to_whole)
+batch_check(prefix_tokens)
+batch_check(error_trial_exit_1)
+
+# Bad input: exit 2, the message, and nothing written.
+function(batch_bad name regex)
+  add_test(NAME batch.bad_${name}
+    COMMAND ${CMAKE_COMMAND} "-DCMD=${ARGN}" "-DEXPECT_REGEX=${regex}" -DOUT=${out}/bad_${name}
+            -DSCN=${scn} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_bad.cmake)
+endfunction()
+set(b ${exe} --headless --batch --quiet --duration 1)
+batch_bad(unknown_scenario "scenario 'nope': no such scenario; available scenarios: .*freehand.*ideal-wall-demo"
+          ${b} --scenarios freehand,nope --out ${out}/bad_unknown_scenario)
+batch_bad(shard_3_of_2 "--shard '3/2': expected i/n with 1 <= i <= n"
+          ${b} --scenarios freehand --shard 3/2 --out ${out}/bad_shard_3_of_2)
+batch_bad(trials_0 "--trials '0': expected an integer >= 1"
+          ${b} --scenarios freehand --trials 0 --out ${out}/bad_trials_0)
+batch_bad(jobs_0 "--jobs '0': expected an integer >= 1"
+          ${b} --scenarios freehand --jobs 0 --out ${out}/bad_jobs_0)
+batch_bad(bad_set "--set filter.window: value 0 is outside the range"
+          ${b} --scenarios freehand --set filter.window=0 --out ${out}/bad_bad_set)
+batch_bad(set_seed "--set seed=4: in batch mode trial k runs with seed BASE \\+ k"
+          ${b} --scenarios freehand --set seed=4 --out ${out}/bad_set_seed)
+batch_bad(listed_twice "scenario 'freehand' is listed twice"
+          ${b} --scenarios freehand,${scn}/freehand.yaml --out ${out}/bad_listed_twice)
