@@ -74,11 +74,14 @@ int main(int argc, char** argv) {
       QStringLiteral("Scenario YAML file, or a bare name (no slash, .yaml optional) looked up in "
                      "$XDG_DATA_HOME/teleop-console/scenarios, then the installed scenarios."),
       QStringLiteral("FILE|NAME"));
-  const QCommandLineOption out(QStringLiteral("out"),
-                               QStringLiteral("Output directory (default: results/<scenario>)."),
-                               QStringLiteral("DIR"));
-  const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Override the seed."),
-                                QStringLiteral("N"));
+  const QCommandLineOption out(
+      QStringLiteral("out"),
+      QStringLiteral("Output directory (default: results/<scenario>; batch: results/batch)."),
+      QStringLiteral("DIR"));
+  const QCommandLineOption seed(
+      QStringLiteral("seed"),
+      QStringLiteral("Override the seed (batch: the base seed BASE, trial k runs with BASE+k)."),
+      QStringLiteral("N"));
   const QCommandLineOption duration(QStringLiteral("duration"),
                                     QStringLiteral("Override the duration (s)."),
                                     QStringLiteral("S"));
