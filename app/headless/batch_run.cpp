@@ -140,7 +140,7 @@ void write_batch_tables(const QString& dir, const BatchInfo& info,
 
 void make_report(const QString& dir, bool quiet) {
   QString why;
-  if (!run_report_tool(dir, why)) {
+  if (!run_report_tool(dir, quiet, why)) {
     if (!quiet) print_console_error(QStringLiteral("warning: no report: ") + why);
   } else if (!quiet) {
     std::printf("report     %s\n", qPrintable(QDir(dir).filePath(QStringLiteral("report.html"))));

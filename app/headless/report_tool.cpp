@@ -15,7 +15,7 @@ QStringList report_tool_candidates() {
           QDir::cleanPath(exe_dir.filePath(QStringLiteral("../lib/teleop-console/teleop-report")))};
 }
 
-bool run_report_tool(const QString& dir, QString& why) {
+bool run_report_tool(const QString& dir, bool quiet, QString& why) {
   const QStringList candidates = report_tool_candidates();
   QString tool;
   for (const QString& c : candidates) {
@@ -30,7 +30,8 @@ bool run_report_tool(const QString& dir, QString& why) {
     return false;
   }
   QProcess p;
-  p.setProcessChannelMode(QProcess::ForwardedChannels);
+  p.setProcessChannelMode(quiet ? QProcess::ForwardedErrorChannel : QProcess::ForwardedChannels);
+  if (quiet) p.setStandardOutputFile(QProcess::nullDevice());
   p.start(tool, {dir});
   if (!p.waitForStarted(10000)) {
     why = QStringLiteral("%1: cannot start: %2").arg(tool, p.errorString());

@@ -11,9 +11,10 @@ namespace teleop::app {
 /// <exe dir>/../lib/teleop-console/teleop-report (installed).
 QStringList report_tool_candidates();
 
-/// Runs the first existing, executable candidate on `dir` (timeout 120 s). Returns true on exit
-/// code 0; otherwise false with `why` naming what was tried or how it failed. Results stay
-/// valid either way: the caller only warns.
-bool run_report_tool(const QString& dir, QString& why);
+/// Runs the first existing, executable candidate on `dir` (timeout 120 s); its stderr is passed
+/// through, its stdout too unless `quiet`. Returns true on exit code 0; otherwise false with
+/// `why` naming what was tried or how it failed. Results stay valid either way: the caller only
+/// warns.
+bool run_report_tool(const QString& dir, bool quiet, QString& why);
 
 }  // namespace teleop::app
