@@ -42,7 +42,53 @@ double mean_ratio(const std::vector<Box>& boxes) {
   return n ? sum / n : 0.0;
 }
 
+// Where q is closest to the intent: stroke index, arc length along it, stroke length.
+struct OnIntent {
+  int stroke = -1;
+  double s = 0.0, length = 0.0, dist2 = std::numeric_limits<double>::infinity();
+};
+
+OnIntent nearest_on_intent(const std::vector<IntendedStroke>& intent, const P2& q) {
+  OnIntent best;
+  for (size_t k = 0; k < intent.size(); ++k) {
+    const auto& pts = intent[k].points;
+    double arc = 0.0, at = 0.0, d2min = std::numeric_limits<double>::infinity();
+    for (size_t i = 1; i < pts.size(); ++i) {
+      const P2 a = pts[i - 1].head<2>(), b = pts[i].head<2>();
+      const P2 ab = b - a;
+      const double len = ab.norm();
+      const double u = len > 0.0 ? std::clamp((q - a).dot(ab) / (len * len), 0.0, 1.0) : 0.0;
+      const double d2 = (a + u * ab - q).squaredNorm();
+      if (d2 < d2min) d2min = d2, at = arc + u * len;
+      arc += len;
+    }
+    if (d2min < best.dist2) best = {static_cast<int>(k), at, arc, d2min};
+  }
+  return best;
+}
+
 }  // namespace
+
+int HandwritingRecorder::count_breaks(const std::vector<IntendedStroke>& intent,
+                                      const std::vector<Eigen::Vector2d>& trace) const {
+  // A break: the chalk left the board in the middle of a stroke, i.e. a written segment ends and
+  // the next begins on the same intended stroke, both away from its ends (pen lifts between
+  // strokes and stray touches during travel do not count).
+  int breaks = 0;
+  const double near2 = kBreakNear * kBreakNear;
+  for (size_t i = 1; i < points_.size(); ++i) {
+    if (points_[i].segment == points_[i - 1].segment) continue;
+    const OnIntent a = nearest_on_intent(intent, trace[i - 1]);
+    const OnIntent b = nearest_on_intent(intent, trace[i]);
+    const auto interior = [](const OnIntent& o) {
+      return o.s > kBreakNear && o.s < o.length - kBreakNear;
+    };
+    if (a.stroke == b.stroke && a.dist2 < near2 && b.dist2 < near2 && interior(a) && interior(b)) {
+      ++breaks;
+    }
+  }
+  return breaks;
+}
 
 void HandwritingRecorder::add(const TickRecord& r) noexcept {
   if (!(r.normal_force > kTraceForceThreshold)) return;
@@ -69,7 +115,6 @@ HandwritingSummary HandwritingRecorder::summarize(const std::vector<IntendedStro
   HandwritingSummary s;
   s.intended_strokes = static_cast<int>(intent.size());
   s.written_segments = segments_;
-  s.stroke_breaks = std::max(0, segments_ - s.intended_strokes);
   if (intent.empty() || !ms.engaged) return s;
   s.available = true;
 
@@ -123,6 +168,7 @@ HandwritingSummary HandwritingRecorder::summarize(const std::vector<IntendedStro
       }
     }
   }
+  s.stroke_breaks = count_breaks(intent, trace);
   s.coverage = total > 0.0 ? covered / total : 0.0;
   s.height_width_ratio = mean_ratio(written_boxes);
   s.intended_height_width_ratio = mean_ratio(intended_boxes);

@@ -32,9 +32,12 @@ class HandwritingRecorder {
   /// Distance within which an intended point counts as written (chalk line half-width).
   static constexpr double kCoverageTolerance = 0.002;
   /// A pen-up of at least this many ticks splits two written segments.
-  static constexpr int kSegmentGapTicks = 10;
+  static constexpr int kSegmentGapTicks = 5;
   /// ... and the tip must have moved at least this far across the board meanwhile (m).
   static constexpr double kVisibleGap = 0.001;
+  /// A pen-up counts as a stroke break when both ends lie within this of the same intended
+  /// stroke and this far from its ends (m).
+  static constexpr double kBreakNear = 0.003;
 
   /// Points kept at most (0.2 mm apart: 40 m of writing); later points are dropped.
   static constexpr size_t kMaxPoints = 200000;
@@ -48,6 +51,8 @@ class HandwritingRecorder {
                                const StylusMapping::State& mapping_state) const;
 
  private:
+  int count_breaks(const std::vector<IntendedStroke>& intent,
+                   const std::vector<Eigen::Vector2d>& trace) const;
   struct Point {
     Vec3 p;  ///< tool tip, R_b
     int segment;
