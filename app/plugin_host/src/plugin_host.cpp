@@ -124,11 +124,19 @@ PluginRecord PluginHost::load_file(const QString& path, BlockRegistry& registry)
     loader->unload();
     return reject(QStringLiteral("plugin object does not implement the %1 interface").arg(rec.kind));
   }
+  instances_.push_back({info.kind, info.id, obj});
   registry.add(std::move(info), std::move(factory), path.toStdString());
   rec.loaded = true;
   loaders_.push_back(std::move(loader));
   records_.push_back(rec);
   return rec;
+}
+
+QObject* PluginHost::instance(BlockKind kind, const std::string& id) const {
+  for (auto it = instances_.rbegin(); it != instances_.rend(); ++it) {
+    if (it->kind == kind && it->id == id) return it->object;
+  }
+  return nullptr;
 }
 
 QString resource_dir() {

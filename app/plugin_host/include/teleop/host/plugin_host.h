@@ -5,10 +5,12 @@
 #include <QString>
 #include <QStringList>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "teleop/engine/registry.h"
 
+class QObject;
 class QPluginLoader;
 
 namespace teleop::host {
@@ -46,8 +48,18 @@ class PluginHost {
 
   const std::vector<PluginRecord>& records() const { return records_; }
 
+  /// The plugin object that provides `kind`/`id` (the one the registry uses: the last loaded),
+  /// or nullptr. The GUI qobject_casts it to optional extensions such as sdk::GuiPanelPlugin.
+  QObject* instance(BlockKind kind, const std::string& id) const;
+
  private:
+  struct Instance {
+    BlockKind kind;
+    std::string id;
+    QObject* object;
+  };
   std::vector<std::unique_ptr<QPluginLoader>> loaders_;  // keeps libraries loaded
+  std::vector<Instance> instances_;                      // in load order
   std::vector<PluginRecord> records_;
 };
 
