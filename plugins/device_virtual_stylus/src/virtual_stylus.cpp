@@ -1,0 +1,124 @@
+#include "teleop/virtual_stylus/virtual_stylus.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace teleop::vstylus {
+
+ParamTable param_table() {
+  const Params d;
+  return {
+      vec3_param("start", "m", d.start, -10.0, 10.0,
+                 "Stylus start position in the device frame; headless runs (no pad) hold it"),
+      vec3_param("workspace", "m", d.workspace, 0.001, 10.0,
+                 "Box (x, y, z extents) around the start the stylus stays in (default: a Touch)"),
+      scalar_param("max_speed", "m/s", d.max_speed, 0.001, 10.0,
+                   "Speed limit of the stylus towards the pad's target: a mouse jump becomes a "
+                   "ramp at this speed"),
+      scalar_param("smoothing", "s", d.smoothing, 0.0, 2.0,
+                   "Time constant of the first-order filter on the pad's target (0: none)"),
+      scalar_param("force_limit", "N", d.force_limit, 0.0, 1e6,
+                   "Peak force the virtual device reports; feedback is clamped to it and the pad "
+                   "turns red near it"),
+      scalar_param("normal_step", "m", d.normal_step, 1e-5, 0.1,
+                   "Pad: board-normal (z) step per mouse-wheel notch or PageUp/PageDown/W/S"),
+  };
+}
+
+Params params_from(const ParamValues& v) {
+  Params p;
+  p.start = v.vec3("start");
+  p.workspace = v.vec3("workspace");
+  p.max_speed = v.scalar("max_speed");
+  p.smoothing = v.scalar("smoothing");
+  p.force_limit = v.scalar("force_limit");
+  p.normal_step = v.scalar("normal_step");
+  return p;
+}
+
+BlockInfo block_info() {
+  BlockInfo info;
+  info.id = "virtual_stylus";
+  info.kind = BlockKind::kDevice;
+  info.version = "0.1.0";
+  info.description =
+      "Stylus driven from the GUI's pad (mouse drag, wheel/keys for the normal, Engage button), "
+      "speed-limited inside a workspace box; shows the rendered force. Headless: holds still";
+  info.params = param_table();
+  return info;
+}
+
+VirtualStylus::VirtualStylus(const Params& p, int rate_hz, std::shared_ptr<InputState> state)
+    : p_(p),
+      dt_(1.0 / rate_hz),
+      alpha_(p.smoothing > 0.0 ? 1.0 - std::exp(-dt_ / p.smoothing) : 1.0),
+      state_(std::move(state)),
+      pos_(p.start),
+      filtered_(p.start) {}
+
+Vec3 VirtualStylus::clamp_box(const Vec3& v) const noexcept {
+  const Vec3 half = 0.5 * p_.workspace;
+  return v.cwiseMax(p_.start - half).cwiseMin(p_.start + half);
+}
+
+void VirtualStylus::read(std::int64_t tick, DeviceSample& out) noexcept {
+  // Ticks may be skipped (overruns): integrate over the elapsed ticks, bounded.
+  const std::int64_t steps =
+      last_tick_ < 0 ? 0 : std::clamp<std::int64_t>(tick - last_tick_, 0, 1000);
+  last_tick_ = tick;
+  PadCommand c;
+  if (state_->command.load(c)) cmd_ = c;  // else keep the previous command (writer busy)
+  Vec3 target = p_.start;
+  if (cmd_.has_target) {
+    const Vec3 t(cmd_.target[0], cmd_.target[1], cmd_.target[2]);
+    if (t.allFinite()) target = clamp_box(t);
+  }
+  if (steps > 0) {
+    const double a = steps == 1 ? alpha_ : 1.0 - std::pow(1.0 - alpha_, static_cast<double>(steps));
+    filtered_ += a * (target - filtered_);
+    const Vec3 d = filtered_ - pos_;
+    const double max_step = p_.max_speed * dt_ * static_cast<double>(steps);
+    const double n = d.norm();
+    pos_ = clamp_box(n > max_step ? Vec3(pos_ + d * (max_step / n)) : filtered_);
+  }
+  engaged_ = cmd_.engaged;
+  out.stylus.p = pos_;
+  out.stylus.q = Quat::Identity();
+  out.engaged = engaged_;
+  out.valid = true;
+}
+
+void VirtualStylus::write(const Vec3& force) noexcept {
+  Vec3 f = force.allFinite() ? force : Vec3::Zero();
+  const double n = f.norm();
+  if (n > p_.force_limit) f *= p_.force_limit / n;  // last line of defence, as hardware would
+  StylusStatus s;
+  for (int i = 0; i < 3; ++i) {
+    s.stylus[i] = pos_[i];
+    s.force[i] = f[i];
+  }
+  s.force_limit = p_.force_limit;
+  s.tick = last_tick_;
+  s.engaged = engaged_;
+  state_->status.store(s);
+}
+
+std::unique_ptr<Device> create_device(const ParamValues& values, const BlockContext& ctx,
+                                      std::shared_ptr<InputState> state) {
+  const ParamValues v = resolve_params("device.virtual_stylus", param_table(), values);
+  if (ctx.rate_hz <= 0) throw ConfigError("device.virtual_stylus: control rate must be positive");
+  if (!state) state = std::make_shared<InputState>();
+  const Params p = params_from(v);
+  PadConfig cfg;
+  for (int i = 0; i < 3; ++i) {
+    cfg.start[i] = p.start[i];
+    cfg.workspace[i] = p.workspace[i];
+  }
+  cfg.force_limit = p.force_limit;
+  cfg.normal_step = p.normal_step;
+  cfg.valid = true;
+  state->config.store(cfg);
+  return std::make_unique<VirtualStylus>(p, ctx.rate_hz, std::move(state));
+}
+
+}  // namespace teleop::vstylus

@@ -1,0 +1,243 @@
+#include "teleop/virtual_stylus/virtual_stylus.h"
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cmath>
+#include <thread>
+
+#include "alloc_guard.h"
+#include "teleop/core/mapping.h"
+
+namespace teleop::vstylus {
+namespace {
+
+constexpr int kRate = 1000;
+
+struct Rig {
+  std::shared_ptr<InputState> state = std::make_shared<InputState>();
+  std::unique_ptr<Device> dev;
+  std::int64_t tick = 0;
+  explicit Rig(ParamValues v = ParamValues()) {
+    BlockContext ctx;
+    ctx.rate_hz = kRate;
+    dev = create_device(v, ctx, state);
+  }
+  void command(const Vec3& t, bool engaged, bool has_target = true) {
+    PadCommand c;
+    for (int i = 0; i < 3; ++i) c.target[i] = t[i];
+    c.has_target = has_target;
+    c.engaged = engaged;
+    state->command.store(c);
+  }
+  DeviceSample read() {
+    DeviceSample s;
+    dev->read(tick++, s);
+    dev->write(Vec3::Zero());
+    return s;
+  }
+};
+
+TEST(VirtualStylus, TableDefaultsAndValidation) {
+  const ParamTable t = param_table();
+  for (const char* k :
+       {"start", "workspace", "max_speed", "smoothing", "force_limit", "normal_step"}) {
+    EXPECT_NE(find_spec(t, k), nullptr) << k;
+  }
+  ParamValues bad;
+  bad.set_scalar("max_speed", -1.0);
+  BlockContext ctx;
+  EXPECT_THROW(create_device(bad, ctx, nullptr), ConfigError);
+  ParamValues typo;
+  typo.set_scalar("max_sped", 1.0);
+  try {
+    create_device(typo, ctx, nullptr);
+    FAIL();
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("device.virtual_stylus"), std::string::npos);
+  }
+}
+
+TEST(VirtualStylus, WithoutAPadItHoldsStillAtStartDisengaged) {
+  ParamValues v;
+  v.set_vec3("start", Vec3(0.01, -0.02, 0.03));
+  Rig r(v);
+  for (int i = 0; i < 2000; ++i) {
+    const DeviceSample s = r.read();
+    ASSERT_TRUE(s.valid);
+    ASSERT_FALSE(s.engaged);
+    ASSERT_EQ(s.stylus.p, Vec3(0.01, -0.02, 0.03));
+  }
+  PadConfig cfg;
+  ASSERT_TRUE(r.state->config.load(cfg));
+  EXPECT_TRUE(cfg.valid);
+  EXPECT_DOUBLE_EQ(cfg.start[2], 0.03);
+  EXPECT_DOUBLE_EQ(cfg.force_limit, 3.3);
+}
+
+TEST(VirtualStylus, AMouseJumpIsRateLimited) {
+  ParamValues v;
+  v.set_scalar("max_speed", 0.2);
+  v.set_scalar("smoothing", 0.0);
+  Rig r(v);
+  r.read();
+  r.command(Vec3(0.07, 0, 0), false);  // a 7 cm jump of the pad
+  Vec3 prev = r.read().stylus.p;
+  const double max_step = 0.2 / kRate;
+  int ticks = 1;
+  while (prev.x() < 0.07 - 1e-12 && ticks < 10000) {
+    const Vec3 p = r.read().stylus.p;
+    ASSERT_LE((p - prev).norm(), max_step + 1e-12) << "tick " << ticks;
+    prev = p;
+    ++ticks;
+  }
+  EXPECT_NEAR(prev.x(), 0.07, 1e-12);
+  EXPECT_NEAR(ticks, 0.07 / max_step, 2);  // arrives at the speed limit, no sooner
+}
+
+TEST(VirtualStylus, SmoothingFiltersTheTarget) {
+  ParamValues v;
+  v.set_scalar("max_speed", 10.0);
+  v.set_scalar("smoothing", 0.05);
+  Rig r(v);
+  r.read();
+  r.command(Vec3(0.01, 0, 0), false);
+  Vec3 p;
+  for (int i = 0; i < 50; ++i) p = r.read().stylus.p;  // one time constant
+  EXPECT_NEAR(p.x(), 0.01 * (1.0 - std::exp(-1.0)), 2e-4);
+}
+
+TEST(VirtualStylus, StaysInTheWorkspaceBox) {
+  ParamValues v;
+  v.set_vec3("start", Vec3(0.0, 0.01, 0.0));
+  v.set_vec3("workspace", Vec3(0.1, 0.06, 0.04));
+  v.set_scalar("max_speed", 10.0);
+  v.set_scalar("smoothing", 0.0);
+  Rig r(v);
+  r.read();
+  r.command(Vec3(1.0, -1.0, -1.0), true);
+  DeviceSample s;
+  for (int i = 0; i < 500; ++i) s = r.read();
+  EXPECT_NEAR(s.stylus.p.x(), 0.05, 1e-12);
+  EXPECT_NEAR(s.stylus.p.y(), 0.01 - 0.03, 1e-12);
+  EXPECT_NEAR(s.stylus.p.z(), -0.02, 1e-12);
+  r.command(Vec3(NAN, 0, 0), true);  // garbage from the pad: back to the start, never NaN
+  for (int i = 0; i < 500; ++i) s = r.read();
+  EXPECT_TRUE(s.stylus.p.allFinite());
+}
+
+TEST(VirtualStylus, ClutchRepositionsWithoutMovingTheRobot) {
+  ParamValues v;
+  v.set_scalar("max_speed", 10.0);
+  v.set_scalar("smoothing", 0.0);
+  Rig r(v);
+  StylusMapping::Params mp;
+  StylusMapping::State ms = StylusMapping::make_state(Pose{});
+  Pose robot;
+  robot.p = Vec3(0.5, 0.0, 0.4);
+  auto tick = [&](const DeviceSample& s) {
+    StylusMapping::Outputs out;
+    StylusMapping::step(mp, ms, {s.stylus, s.engaged, robot}, out);
+    robot = out.target;  // an ideal robot follows its target
+    return out;
+  };
+  r.command(Vec3(0, 0, 0), true);
+  auto out = tick(r.read());
+  EXPECT_TRUE(out.just_engaged);
+  r.command(Vec3(0.02, 0, 0), true);  // engaged: the robot follows 2 cm
+  for (int i = 0; i < 100; ++i) out = tick(r.read());
+  EXPECT_NEAR(robot.p.x(), 0.52, 1e-9);
+  r.command(Vec3(0.02, 0, 0), false);  // clutch out, move the stylus back 4 cm
+  tick(r.read());
+  r.command(Vec3(-0.02, 0, 0), false);
+  for (int i = 0; i < 100; ++i) out = tick(r.read());
+  EXPECT_FALSE(out.engaged);
+  EXPECT_NEAR(robot.p.x(), 0.52, 1e-9);  // held
+  r.command(Vec3(-0.02, 0, 0), true);    // re-engage: the start offsets are captured, no jump
+  out = tick(r.read());
+  EXPECT_TRUE(out.just_engaged);
+  EXPECT_NEAR(robot.p.x(), 0.52, 1e-9);
+  r.command(Vec3(0.0, 0, 0), true);  // and it follows relative motion again
+  for (int i = 0; i < 100; ++i) out = tick(r.read());
+  EXPECT_NEAR(robot.p.x(), 0.54, 1e-9);
+}
+
+TEST(VirtualStylus, PublishesTheRenderedForceClampedToTheLimit) {
+  ParamValues v;
+  v.set_scalar("force_limit", 2.0);
+  Rig r(v);
+  EXPECT_DOUBLE_EQ(r.dev->force_limit(), 2.0);
+  r.command(Vec3(0, 0, 0), true);
+  DeviceSample s;
+  r.dev->read(0, s);
+  r.dev->write(Vec3(0.3, -0.4, 1.2));
+  StylusStatus st;
+  ASSERT_TRUE(r.state->status.load(st));
+  EXPECT_EQ(st.tick, 0);
+  EXPECT_TRUE(st.engaged);
+  EXPECT_DOUBLE_EQ(st.force[2], 1.2);
+  EXPECT_DOUBLE_EQ(st.force_limit, 2.0);
+  r.dev->read(1, s);
+  r.dev->write(Vec3(0, 0, -8.0));
+  ASSERT_TRUE(r.state->status.load(st));
+  EXPECT_NEAR(st.force[2], -2.0, 1e-12);
+  r.dev->read(2, s);
+  r.dev->write(Vec3(NAN, 0, 0));
+  ASSERT_TRUE(r.state->status.load(st));
+  EXPECT_EQ(st.force[0], 0.0);
+}
+
+TEST(VirtualStylus, ReadAndWriteNeverAllocate) {
+  Rig r;
+  r.command(Vec3(0.01, 0.01, -0.01), true);
+  DeviceSample s;
+  test::AllocGuard guard;
+  for (int i = 0; i < 1000; ++i) {
+    r.dev->read(i, s);
+    r.dev->write(Vec3(0.1, 0.2, 0.3));
+    (void)r.dev->force_limit();
+  }
+  EXPECT_EQ(guard.count(), 0u);
+}
+
+TEST(VirtualStylus, DevicesOfOnePluginShareThePad) {
+  auto state = std::make_shared<InputState>();
+  BlockContext ctx;
+  auto a = create_device({}, ctx, state);
+  auto b = create_device({}, ctx, state);  // the GUI rebuilt the Session
+  PadCommand c;
+  c.target[1] = 0.01;
+  c.has_target = true;
+  c.engaged = true;
+  state->command.store(c);
+  DeviceSample s;
+  for (int i = 0; i < 200; ++i) b->read(i, s);
+  EXPECT_TRUE(s.engaged);
+  EXPECT_NEAR(s.stylus.p.y(), 0.01, 1e-4);
+}
+
+TEST(Seqlock, ReaderNeverSeesATornValue) {
+  struct Pair {
+    double a = 0, b = 0, c = 0;
+  };
+  Seqlock<Pair> slot;
+  std::atomic<bool> stop{false};
+  std::thread writer([&] {
+    for (double i = 1; !stop.load(std::memory_order_relaxed); i += 1) slot.store({i, -i, 2 * i});
+  });
+  int torn = 0, reads = 0;
+  for (int i = 0; i < 200000; ++i) {
+    Pair p;
+    if (slot.load(p)) {
+      ++reads;
+      if (p.b != -p.a || p.c != 2 * p.a) ++torn;
+    }
+  }
+  stop = true;
+  writer.join();
+  EXPECT_EQ(torn, 0);
+  EXPECT_GT(reads, 0);
+}
+
+}  // namespace
+}  // namespace teleop::vstylus
