@@ -22,7 +22,7 @@ add_library(teleop-gui SHARED
   urdf_model.cpp)
 target_include_directories(teleop-gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teleop-gui PUBLIC
-  teleop_plugin_host teleop_engine Qt6::Widgets Qt6::OpenGLWidgets Qt6::PrintSupport
+  teleop_plugin_host teleop_engine teleop_plugin_sdk_gui Qt6::Widgets Qt6::OpenGLWidgets Qt6::PrintSupport
   QCustomPlotQt6::QCustomPlotQt6 assimp::assimp urdfdom::urdfdom_model PkgConfig::OSG)
 find_package(Threads REQUIRED)
 target_link_libraries(teleop-gui PRIVATE Threads::Threads)

@@ -18,6 +18,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
+#include <QStackedWidget>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -31,6 +32,7 @@
 #include "scene_view.h"
 #include "teleop/core/types.h"
 #include "teleop/engine/session.h"
+#include "teleop/sdk/gui_panel.h"
 
 namespace teleop::gui {
 
@@ -133,6 +135,15 @@ MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainW
   addDockWidget(Qt::LeftDockWidgetArea, params_dock);
   connect(params_, &ParamsPanel::apply_requested, this, [this] { apply_parameters(); });
   resizeDocks({params_dock, plot_dock}, {270, 470}, Qt::Horizontal);
+
+  // Device dock: the panel a device plugin provides (hidden when it provides none).
+  device_stack_ = new QStackedWidget(this);
+  device_dock_ = new QDockWidget(tr("Device"), this);
+  device_dock_->setObjectName(QStringLiteral("deviceDock"));
+  device_dock_->setWidget(device_stack_);
+  addDockWidget(Qt::LeftDockWidgetArea, device_dock_);
+  splitDockWidget(params_dock, device_dock_, Qt::Vertical);
+  device_dock_->hide();
 
   // Status bar.
   st_time_ = new QLabel(this);
@@ -272,6 +283,37 @@ std::unique_ptr<Session> MainWindow::make_session(const Scenario& sc) {
   return std::make_unique<Session>(sc, registry_, resource_dir_.toStdString());
 }
 
+QWidget* MainWindow::device_panel() const {
+  if (!has_scenario_) return nullptr;
+  const auto it = device_panels_.find(scenario_.device.plugin);
+  return it == device_panels_.end() ? nullptr : it->second;
+}
+
+void MainWindow::update_device_panel(const Scenario& sc) {
+  auto it = device_panels_.find(sc.device.plugin);
+  if (it == device_panels_.end()) {  // first use of this plugin: ask it for a panel, once
+    QWidget* panel = nullptr;
+    QString title = tr("Device");
+    if (auto* ext = qobject_cast<sdk::GuiPanelPlugin*>(
+            host_.instance(BlockKind::kDevice, sc.device.plugin))) {
+      panel = ext->create_panel(device_stack_);
+      title = ext->panel_title();
+      if (panel) {
+        panel->setProperty("teleop_panel_title", title);
+        device_stack_->addWidget(panel);
+      }
+    }
+    it = device_panels_.emplace(sc.device.plugin, panel).first;
+  }
+  if (it->second) {
+    device_stack_->setCurrentWidget(it->second);
+    device_dock_->setWindowTitle(it->second->property("teleop_panel_title").toString());
+    device_dock_->show();
+  } else {
+    device_dock_->hide();
+  }
+}
+
 bool MainWindow::open_scenario(const QString& path) {
   Scenario sc;
   std::unique_ptr<Session> session;
@@ -302,6 +344,7 @@ bool MainWindow::open_scenario(const QString& path) {
   configure_plots(plots_, sc);
   scene_->set_scenario(sc, resource_dir_);
   params_->set_scenario(sc);
+  update_device_panel(sc);
   setWindowTitle(tr("%1 — Teleop Console").arg(QString::fromStdString(sc.name)));
   start_pause_->setText(tr("&Start"));
   add_recent(QFileInfo(path).absoluteFilePath());
@@ -387,6 +430,7 @@ bool MainWindow::apply_parameters() {
   runner_->reconfigure(std::move(session));
   scenario_ = sc;
   if (remote_changed) scene_->set_scenario(sc, resource_dir_);
+  update_device_panel(sc);
   last_error_.clear();
   params_->show_status(
       tr("Applied at the tick boundary after t = %1 s.").arg(runner_->sim_time(), 0, 'f', 3),

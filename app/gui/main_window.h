@@ -4,6 +4,7 @@
 /// and only talks to the running Session through its command queue.
 #include <QMainWindow>
 #include <QStringList>
+#include <map>
 #include <memory>
 
 #include "loop_runner.h"
@@ -12,6 +13,8 @@
 #include "teleop/host/plugin_host.h"
 
 class QAction;
+class QDockWidget;
+class QStackedWidget;
 class QLabel;
 class QMenu;
 class QTimer;
@@ -62,6 +65,11 @@ class MainWindow : public QMainWindow {
   QString last_error() const { return last_error_; }
   /// True while the safety banner is shown.
   bool safety_banner_visible() const;
+  /// The "Device" dock; it shows the panel of the scenario's device plugin when the plugin
+  /// provides one (sdk::GuiPanelPlugin, e.g. the virtual stylus's pad), else it is hidden.
+  QDockWidget* device_dock() const { return device_dock_; }
+  /// The panel of the current device plugin, or nullptr when it has none.
+  QWidget* device_panel() const;
 
  public slots:
   void start();
@@ -79,6 +87,7 @@ class MainWindow : public QMainWindow {
   void show_plugins_dialog();
   void show_error(const QString& title, const QString& text);
   std::unique_ptr<Session> make_session(const Scenario& sc);
+  void update_device_panel(const Scenario& sc);
 
   host::PluginHost host_;
   BlockRegistry registry_;
@@ -92,6 +101,9 @@ class MainWindow : public QMainWindow {
   SceneView* scene_ = nullptr;
   PlotPanel* plots_ = nullptr;
   ParamsPanel* params_ = nullptr;
+  QDockWidget* device_dock_ = nullptr;
+  QStackedWidget* device_stack_ = nullptr;
+  std::map<std::string, QWidget*> device_panels_;  // plugin id -> its panel (created once)
   QWidget* banner_ = nullptr;
   QLabel* banner_text_ = nullptr;
   QMenu* scenario_menu_ = nullptr;
