@@ -1,7 +1,8 @@
 # packaging/: what users install. CPack builds a Debian package (DEB) and a relocatable tarball
 # (TGZ) from the install rules of the whole project (see docs/packaging.md):
 #   bin/teleop-console                      the console (RPATH $ORIGIN/../lib)
-#   lib/libteleop-*.so, lib/teleop-console/ project shared libraries (e.g. the GUI), if any
+#   lib/teleop-console/libteleop-gui.so     the GUI, a private library (dlopen()ed by the console)
+#   lib/libteleop-*.so                      public project shared libraries, if any
 #   lib/teleop-console/plugins/*.so         plugins (RPATH $ORIGIN/../.. = lib/)
 #   share/teleop-console/                   scenarios, robots, models (resources/)
 #   share/doc/teleop-console/               README, docs/*.md, copyright, changelog.gz
@@ -89,6 +90,7 @@ function(teleop_collect_targets dir out)
 endfunction()
 teleop_collect_targets(${PROJECT_SOURCE_DIR} all_targets)
 set(TELEOP_PACKAGED_SHARED_LIBS)
+set(TELEOP_PUBLIC_SHARED_LIBS)  # installed into lib/, on the linker path (ldconfig trigger)
 set(TELEOP_NEEDS_QPA OFF)
 foreach(t IN LISTS all_targets)
   get_target_property(type ${t} TYPE)
@@ -96,6 +98,10 @@ foreach(t IN LISTS all_targets)
   file(RELATIVE_PATH rel ${PROJECT_SOURCE_DIR} ${src})
   if(type STREQUAL "SHARED_LIBRARY" AND NOT rel MATCHES "^tests(/|$)")
     list(APPEND TELEOP_PACKAGED_SHARED_LIBS ${t})
+    get_target_property(private ${t} TELEOP_PRIVATE_LIBRARY)
+    if(NOT private)
+      list(APPEND TELEOP_PUBLIC_SHARED_LIBS ${t})
+    endif()
     set(dest ${CMAKE_INSTALL_LIBDIR})
     set(rpath "$ORIGIN")
     set(files "\"$<TARGET_FILE:${t}>\" \"$<TARGET_SONAME_FILE:${t}>\"")
@@ -175,10 +181,11 @@ Devices, controllers, feedback strategies and remote plants (an analytic
 point robot and a Simbody UR5e-class arm) are plugins; scenarios are YAML
 files. A headless mode runs them as fast as possible and writes per-tick logs
 and the metrics of the method.")
-# A shared library in lib/ (the GUI) is on the linker path: activate the ldconfig trigger (as
-# debhelper does; lintian: lacks-ldconfig-trigger). Private libraries in lib/teleop-console/
-# would not need it.
-if(TELEOP_PACKAGED_SHARED_LIBS)
+# A shared library in lib/ is on the linker path: activate the ldconfig trigger (as debhelper
+# does; lintian: lacks-ldconfig-trigger). Private libraries in lib/teleop-console/ (the GUI,
+# TELEOP_PRIVATE_LIBRARY) do not need it (lintian: package-has-unnecessary-activation-of-
+# ldconfig-trigger), so today's package has no trigger.
+if(TELEOP_PUBLIC_SHARED_LIBS)
   file(WRITE ${gen}/triggers "activate-noawait ldconfig\n")
   set(CPACK_DEBIAN_PACKAGE_CONTROL_EXTRA ${gen}/triggers)
 endif()

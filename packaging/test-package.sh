@@ -9,7 +9,8 @@
 #      scenario folder by bare name -- each exit 0; every ELF file resolves its libraries and
 #      has only $ORIGIN-relative RPATHs;
 #   3. desktop-file-validate, appstreamcli validate --no-net, and lintian (errors fail).
-# Works with or without the GUI library (lib/libteleop-gui.so): nothing here needs it.
+# Works with or without the GUI library (lib/teleop-console/libteleop-gui.so): nothing here runs
+# it, but when it is there it must be in that private folder, never on the linker path (lib/).
 set -euo pipefail
 
 build=$(cd "${1:?usage: test-package.sh BUILD_DIR}" && pwd)
@@ -74,6 +75,14 @@ check_tree() {
   grep -q "User copy" "$work/run-user/metrics.json" || fail "my-demo did not come from $user"
   rm -rf "$user" "$work/run-installed" "$work/run-user"
 
+  # The GUI library is private to the console: lib/teleop-console/, not lib/.
+  if compgen -G "$root/$prefix/lib/libteleop-gui.so*" > /dev/null; then
+    fail "libteleop-gui.so installed in lib/ (it belongs in lib/teleop-console/)"
+  fi
+  if [ -n "${TELEOP_EXPECT_GUI:-}" ] && [ ! -f "$root/$prefix/lib/teleop-console/libteleop-gui.so" ]; then
+    fail "lib/teleop-console/libteleop-gui.so missing"
+  fi
+
   # Every ELF file: libraries resolve, RPATHs are $ORIGIN-relative (relocatable).
   local f rp
   while IFS= read -r -d '' f; do
@@ -110,4 +119,9 @@ status=0
 lintian --fail-on error --tag-display-limit 0 "$deb" > "$work/lintian.txt" 2>&1 || status=$?
 grep -v 'running with root privileges' "$work/lintian.txt" || true
 [ "$status" -eq 0 ] || fail "lintian reports errors (exit $status)"
+# Fixed by keeping the GUI library private (lib/teleop-console/) without an ldconfig trigger.
+# (maintscript-calls-ldconfig stays: docs/packaging.md, "Lintian notes".)
+if grep -E 'libteleop-gui|ldconfig-trigger' "$work/lintian.txt"; then
+  fail "lintian: the private GUI library or the ldconfig trigger is reported again"
+fi
 echo "test-package: OK ($(grep -c '^W:' "$work/lintian.txt" || true) lintian warnings)"

@@ -26,8 +26,15 @@ target_link_libraries(teleop-gui PUBLIC
   QCustomPlotQt6::QCustomPlotQt6 assimp::assimp urdfdom::urdfdom_model PkgConfig::OSG)
 find_package(Threads REQUIRED)
 target_link_libraries(teleop-gui PRIVATE Threads::Threads)
-set_target_properties(teleop-gui PROPERTIES OUTPUT_NAME teleop-gui)
-install(TARGETS teleop-gui LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# A private library of the console (dlopen()ed, linked by nothing else): it lives in
+# lib/teleop-console/, not on the linker path, in the build tree as in the install tree.
+set(TELEOP_GUI_SUBDIR "${CMAKE_INSTALL_LIBDIR}/teleop-console")
+set_target_properties(teleop-gui PROPERTIES
+  OUTPUT_NAME teleop-gui
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${TELEOP_GUI_SUBDIR}
+  INSTALL_RPATH "$ORIGIN/.."      # lib/, where project shared libraries go (none needed today)
+  TELEOP_PRIVATE_LIBRARY ON)      # packaging/: no ldconfig trigger for it
+install(TARGETS teleop-gui LIBRARY DESTINATION ${TELEOP_GUI_SUBDIR})
 set(TELEOP_GUI_BUILT ON PARENT_SCOPE)
-# teleop-console finds this library at <exe dir>/../${CMAKE_INSTALL_LIBDIR}.
-target_compile_definitions(teleop-console PRIVATE TELEOP_GUI_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+# teleop-console finds this library at <exe dir>/../${TELEOP_GUI_SUBDIR}.
+target_compile_definitions(teleop-console PRIVATE TELEOP_GUI_LIBDIR="${TELEOP_GUI_SUBDIR}")

@@ -12,13 +12,14 @@
 #include "headless_run.h"
 
 #ifndef TELEOP_GUI_LIBDIR
-#define TELEOP_GUI_LIBDIR "lib"
+#define TELEOP_GUI_LIBDIR "lib/teleop-console"
 #endif
 
 namespace {
 
 // GUI mode (no --headless/--list-*/--help/--version, a display present): loads
-// <exe dir>/../lib/libteleop-gui.so before any QCoreApplication exists and runs it. Returns -1
+// <exe dir>/../lib/teleop-console/libteleop-gui.so (a private library, not on the linker path)
+// before any QCoreApplication exists and runs it. Returns -1
 // (after saying why) when the console should run headless instead.
 int run_gui(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {

@@ -3,3 +3,6 @@
 add_test(NAME package
   COMMAND ${PROJECT_SOURCE_DIR}/packaging/test-package.sh ${PROJECT_BINARY_DIR})
 set_tests_properties(package PROPERTIES LABELS package TIMEOUT 300 RUN_SERIAL ON)
+if(TARGET teleop-gui)  # built: the package must hold it in lib/teleop-console/
+  set_tests_properties(package PROPERTIES ENVIRONMENT "TELEOP_EXPECT_GUI=1")
+endif()
