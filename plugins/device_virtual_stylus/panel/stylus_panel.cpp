@@ -211,7 +211,7 @@ StylusPanel::StylusPanel(std::shared_ptr<InputState> state, QWidget* parent)
   pad_ = new PadArea(this);
   gauge_ = new NormalGauge(this);
   bar_ = new ForceBar(this);
-  engage_ = new QPushButton(tr("&Engage (E)"), this);
+  engage_ = new QPushButton(tr("Engage (E)"), this);
   engage_->setObjectName(QStringLiteral("virtualStylusEngage"));
   engage_->setCheckable(true);
   engage_->setShortcut(Qt::Key_E);
@@ -221,6 +221,11 @@ StylusPanel::StylusPanel(std::shared_ptr<InputState> state, QWidget* parent)
          "reposition the stylus without moving the robot"));
   connect(engage_, &QPushButton::toggled, this, [this](bool on) {
     engaged_ = on;
+    engage_->setText(on ? tr("Engaged — press E to disengage") : tr("Engage (E)"));
+    engage_->setShortcut(Qt::Key_E);  // setText() replaces the shortcut by the text's mnemonic
+    engage_->setStyleSheet(on ? QStringLiteral("background: #2e9e4a; color: white; "
+                                               "font-weight: bold")
+                              : QString());
     publish();
   });
   readout_ = new QLabel(this);
