@@ -5,8 +5,10 @@
 #include <QSurfaceFormat>
 #include <QTimer>
 #include <cstdio>
+#include <exception>
 
 #include "main_window.h"
+#include "teleop/host/scenario_paths.h"
 #include "teleop_gui.h"
 
 namespace {
@@ -42,11 +44,19 @@ extern "C" int teleop_gui_main(int argc, char** argv) {
   const QCommandLineOption run_for(
       QStringLiteral("run-for"), QStringLiteral("With --screenshot: seconds of real-time running."),
       QStringLiteral("S"), QStringLiteral("5"));
-  cli.addOptions({scenario, plugin_path, screenshot, run_for});
-  // Options of headless mode are accepted and ignored here.
-  for (const char* name : {"out", "seed", "duration", "set"}) {
-    cli.addOption(QCommandLineOption(QString::fromLatin1(name), QString(), QStringLiteral("V")));
-  }
+  // As in headless mode, so a GUI run and a headless run of the same command line are the same
+  // trial: they override the scenario given with --scenario (or the default one).
+  const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Override the seed."),
+                                QStringLiteral("N"));
+  const QCommandLineOption duration(QStringLiteral("duration"),
+                                    QStringLiteral("Override the duration (s)."),
+                                    QStringLiteral("S"));
+  const QCommandLineOption set(QStringLiteral("set"),
+                               QStringLiteral("Override a scenario key. Repeatable."),
+                               QStringLiteral("KEY=VALUE"));
+  cli.addOptions({scenario, plugin_path, screenshot, run_for, seed, duration, set});
+  // Options of headless mode only are accepted and ignored here.
+  cli.addOption(QCommandLineOption(QStringLiteral("out"), QString(), QStringLiteral("V")));
   cli.addOption(QCommandLineOption(QStringLiteral("quiet")));
   if (!cli.parse(QApplication::arguments())) {
     std::fprintf(stderr, "teleop-console: error: %s\n", qPrintable(cli.errorText()));
@@ -55,8 +65,18 @@ extern "C" int teleop_gui_main(int argc, char** argv) {
 
   teleop::gui::MainWindow window(cli.values(plugin_path));
   window.show();
-  const bool loaded = cli.isSet(scenario) ? window.open_scenario(cli.value(scenario))
-                                          : window.open_default_scenario();
+  QStringList sets;
+  if (cli.isSet(seed)) sets << QStringLiteral("seed=") + cli.value(seed);
+  if (cli.isSet(duration)) sets << QStringLiteral("duration=") + cli.value(duration);
+  sets << cli.values(set);
+  QString scenario_path = cli.value(scenario);
+  try {  // a bare name (e.g. "freehand"): the user's folder, then the installed scenarios
+    if (cli.isSet(scenario)) scenario_path = teleop::host::resolve_scenario(scenario_path);
+  } catch (const std::exception&) {
+    // keep the argument: open_scenario() reports the missing file
+  }
+  const bool loaded = cli.isSet(scenario) ? window.open_scenario(scenario_path, sets)
+                                          : window.open_default_scenario(sets);
   if (cli.isSet(screenshot)) {
     if (!loaded) {
       std::fprintf(stderr, "teleop-console: no scenario loaded: %s\n",

@@ -314,11 +314,13 @@ void MainWindow::update_device_panel(const Scenario& sc) {
   }
 }
 
-bool MainWindow::open_scenario(const QString& path) {
+bool MainWindow::open_scenario(const QString& path, const QStringList& sets) {
   Scenario sc;
   std::unique_ptr<Session> session;
   try {
-    sc = load_scenario(path.toStdString(), {}, registry_);
+    std::vector<std::string> overrides;
+    for (const QString& s : sets) overrides.push_back(s.toStdString());
+    sc = load_scenario(path.toStdString(), overrides, registry_);
     session = make_session(sc);
   } catch (const ScenarioError& e) {
     show_error(tr("Scenario not loaded"),
@@ -352,14 +354,14 @@ bool MainWindow::open_scenario(const QString& path) {
   return true;
 }
 
-bool MainWindow::open_default_scenario() {
+bool MainWindow::open_default_scenario(const QStringList& sets) {
   const QStringList files = scenario_files();
   for (const QString& name : host::default_scenario_preference()) {
     for (const QString& f : files) {
-      if (QFileInfo(f).completeBaseName() == name) return open_scenario(f);
+      if (QFileInfo(f).completeBaseName() == name) return open_scenario(f, sets);
     }
   }
-  return !files.isEmpty() && open_scenario(files.first());
+  return !files.isEmpty() && open_scenario(files.first(), sets);
 }
 
 QString MainWindow::scenario_name() const {

@@ -35,11 +35,12 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(const QStringList& plugin_dirs, QWidget* parent = nullptr);
   ~MainWindow() override;
 
-  /// Stops the run and loads `path`; on failure shows the error (file, line, key) in a dialog,
-  /// keeps the current scenario and returns false.
-  bool open_scenario(const QString& path);
+  /// Stops the run and loads `path` with the `key=value` overrides `sets` (as headless --set;
+  /// the command line's --seed/--duration/--set); on failure shows the error (file, line, key) in
+  /// a dialog, keeps the current scenario and returns false.
+  bool open_scenario(const QString& path, const QStringList& sets = {});
   /// Loads C-virtual-feedback-saturation.yaml when present, otherwise the first scenario.
-  bool open_default_scenario();
+  bool open_default_scenario(const QStringList& sets = {});
   /// Every scenario file offered in the Scenario menu (installed, then the user's folder).
   QStringList scenario_files() const;
   /// The user's scenario folder ($XDG_DATA_HOME/teleop-console/scenarios).
@@ -70,6 +71,8 @@ class MainWindow : public QMainWindow {
   QDockWidget* device_dock() const { return device_dock_; }
   /// The panel of the current device plugin, or nullptr when it has none.
   QWidget* device_panel() const;
+  /// The last tick record drained from the loop (zero before the first).
+  const TickRecord& last_record() const { return last_; }
 
  public slots:
   void start();

@@ -41,6 +41,17 @@ QDoubleSpinBox* number_box(const ParamSpec& s) {
   return b;
 }
 
+/// The box's value, or the exact value last written into it when the box still shows that value
+/// (QDoubleSpinBox rounds to its decimals).
+double exact_value(const QDoubleSpinBox* b) {
+  const QVariant exact = b->property("exactValue");
+  if (exact.isValid()) {
+    const double x = exact.toDouble();
+    if (std::abs(b->value() - x) <= 0.5 * std::pow(10.0, -b->decimals()) * (1.0 + 1e-9)) return x;
+  }
+  return b->value();
+}
+
 }  // namespace
 
 ParamsPanel::ParamsPanel(const BlockRegistry& registry, QWidget* parent)
@@ -169,14 +180,19 @@ void ParamsPanel::rebuild(Section& s, const std::string& plugin, const ParamValu
         grid->addWidget(b, n == 9 ? i / 3 : 0, n == 9 ? i % 3 : i);
       }
       const ParamType type = spec.type;
+      // A box shows 5 decimals, but an untouched value must round-trip exactly (pi, 5.5e-5, 1e-8
+      // would otherwise change on every Apply): each box keeps the exact value it was given and
+      // returns it while its displayed value is still that value rounded.
       ed.read = [boxes, type] {
         ParamValue v{type, {}, {}};
-        for (auto* b : boxes) v.numbers.push_back(b->value());
+        for (auto* b : boxes) v.numbers.push_back(exact_value(b));
         return v;
       };
       ed.write = [boxes](const ParamValue& v) {
-        for (size_t i = 0; i < boxes.size() && i < v.numbers.size(); ++i)
+        for (size_t i = 0; i < boxes.size() && i < v.numbers.size(); ++i) {
           boxes[i]->setValue(v.numbers[i]);
+          boxes[i]->setProperty("exactValue", v.numbers[i]);
+        }
       };
       ed.set_text = [boxes](const QString& t) {
         QString s = t;
