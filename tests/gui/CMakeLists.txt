@@ -3,6 +3,13 @@ if(NOT TARGET teleop-gui)
   message(STATUS "tests/gui skipped: teleop-gui is not built")
   return()
 endif()
+# The loop runner against a headless run of the same scenario (no display needed).
+add_executable(loop_runner_tests loop_runner_test.cpp)
+target_link_libraries(loop_runner_tests PRIVATE teleop-gui GTest::gtest)
+target_compile_definitions(loop_runner_tests PRIVATE
+  TELEOP_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
+gtest_discover_tests(loop_runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui)
+
 find_package(Qt6 COMPONENTS Test)
 if(NOT Qt6Test_FOUND)
   message(STATUS "tests/gui skipped: Qt6 Test not found")
