@@ -14,7 +14,7 @@ device:
   plugin: virtual_stylus
   workspace: [0.16, 0.12, 0.12]   # box around the start (m): deeper than a Touch (0.07) so the
                                   # board (23 mm) and saturation are reachable without clutching
-  max_speed: 0.3                  # a mouse jump becomes a ramp at 0.3 m/s
+  max_speed: 0.15                 # a mouse jump becomes a ramp at 0.15 m/s (gentle touchdowns)
   smoothing: 0.02
   force_limit: 3.3
   normal_step: 0.002              # 2 mm per wheel notch / key press

@@ -55,3 +55,20 @@ if(TARGET remote_simbody_arm)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_lines.cmake)
   set_tests_properties(cli.simbody_demo_trace_written PROPERTIES DEPENDS cli.simbody_demo_runs)
 endif()
+
+# The virtual stylus headless: no pad, so the stylus holds still at its start, disengaged; the
+# run succeeds without touching the board (and never creates a widget).
+if(TARGET remote_simbody_arm AND TARGET device_virtual_stylus)
+  cli_test(virtual_stylus_headless_holds_still 0 "outcome +success;0 saturation activation"
+           ${exe} --headless --scenario ${PROJECT_SOURCE_DIR}/resources/scenarios/virtual-stylus.yaml
+           --duration 2 --out ${out}/virtual_stylus)
+endif()
+
+# Headless mode maps no GUI library at run time, even with every plugin loaded (the virtual
+# stylus's pad lives in a library its plugin dlopen()s only for the GUI): glibc's loader log.
+add_test(NAME cli.headless_loads_no_gui_library
+  COMMAND sh -c "out=$(LD_DEBUG=files \"$0\" --headless --list-plugins 2>&1) || exit 3; \
+echo \"$out\" | grep -q 'device_virtual_stylus' || exit 2; \
+echo \"$out\" | grep -q 'libQt6Core' || exit 2; \
+! echo \"$out\" | grep -E 'file=[^ ]*(libQt6Widgets|libQt6Gui|libQt6OpenGL|libosg|vstylus-panel)'"
+          ${exe})
