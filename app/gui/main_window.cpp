@@ -308,7 +308,10 @@ void MainWindow::update_device_panel(const Scenario& sc) {
   if (it->second) {
     device_stack_->setCurrentWidget(it->second);
     device_dock_->setWindowTitle(it->second->property("teleop_panel_title").toString());
-    device_dock_->show();
+    if (!device_dock_->isVisible()) {
+      device_dock_->show();
+      resizeDocks({device_dock_}, {380}, Qt::Vertical);  // room for the pad under the editors
+    }
   } else {
     device_dock_->hide();
   }
