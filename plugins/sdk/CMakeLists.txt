@@ -6,8 +6,9 @@ target_link_libraries(teleop_plugin_sdk PUBLIC teleop_core Qt6::Core)
 set(TELEOP_SDK_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
 include(${CMAKE_CURRENT_SOURCE_DIR}/TeleopPlugin.cmake)
 
-# teleop_plugin_sdk_gui: the optional GUI extension (gui_panel.h) for plugins that offer a panel
-# to the operator GUI. QtWidgets; only defined when Qt6 Widgets is available.
+# teleop_plugin_sdk_gui: for the widget code of plugins that offer a panel to the operator GUI
+# (gui_panel.h; the plugin module itself stays on QtCore and loads that code on demand).
+# QtWidgets; only defined when Qt6 Widgets is available.
 find_package(Qt6 QUIET COMPONENTS Widgets)
 if(Qt6Widgets_FOUND)
   add_library(teleop_plugin_sdk_gui INTERFACE)

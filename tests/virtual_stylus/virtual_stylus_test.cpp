@@ -217,26 +217,35 @@ TEST(VirtualStylus, DevicesOfOnePluginShareThePad) {
 }
 
 TEST(Seqlock, ReaderNeverSeesATornValue) {
-  struct Pair {
+  struct Triple {
     double a = 0, b = 0, c = 0;
   };
-  Seqlock<Pair> slot;
+  Seqlock<Triple> slot;
   std::atomic<bool> stop{false};
+  std::atomic<long> written{0};
   std::thread writer([&] {
-    for (double i = 1; !stop.load(std::memory_order_relaxed); i += 1) slot.store({i, -i, 2 * i});
+    for (double i = 1; !stop.load(std::memory_order_relaxed); i += 1) {
+      slot.store({i, -i, 2 * i});
+      written.fetch_add(1, std::memory_order_relaxed);
+    }
   });
-  int torn = 0, reads = 0;
-  for (int i = 0; i < 200000; ++i) {
-    Pair p;
+  while (written.load() < 1000) std::this_thread::yield();  // the writer is running
+  int torn = 0, reads = 0, changes = 0;
+  double last = 0;
+  for (int i = 0; i < 2000000 && changes < 10000; ++i) {
+    Triple p;
     if (slot.load(p)) {
       ++reads;
       if (p.b != -p.a || p.c != 2 * p.a) ++torn;
+      if (p.a != last) ++changes;
+      last = p.a;
     }
   }
   stop = true;
   writer.join();
   EXPECT_EQ(torn, 0);
   EXPECT_GT(reads, 0);
+  EXPECT_GT(changes, 10);  // reads really overlapped writes
 }
 
 }  // namespace

@@ -5,8 +5,10 @@
 /// that plugin, shows the panel in a dock. The headless console never calls it, so a plugin must
 /// not create widgets anywhere else (not in its constructor, not in a block factory).
 ///
-/// The core SDK (teleop_plugin_sdk) stays on QtCore; a plugin that provides a panel links the
-/// CMake target teleop_plugin_sdk_gui (QtWidgets) in addition.
+/// This header needs QtCore only (QWidget is only declared), and so does the plugin module: keep
+/// the widget code in a separate library linked with the CMake target teleop_plugin_sdk_gui
+/// (QtWidgets) that create_panel() dlopen()s on first use, so the headless console never maps
+/// QtWidgets (plugins/device_virtual_stylus does this).
 #include <QString>
 #include <QtPlugin>
 
