@@ -296,6 +296,24 @@ class GuiTest : public QObject {
     QTRY_VERIFY(!engage->isChecked());
     QTest::qWait(200);
     QVERIFY(!w.last_record().engaged);
+
+    // Clutch: move the stylus back while disengaged (the robot holds), re-engage (no jump), then
+    // Apply unchanged parameters: the rebuilt Session replays the input and continues in place.
+    const double held = w.last_record().p_h[1];
+    QTest::mousePress(pad, Qt::LeftButton, {}, c - QPoint(30, 0));
+    QTest::mouseRelease(pad, Qt::LeftButton, {}, c - QPoint(30, 0));
+    QTest::qWait(800);
+    QVERIFY(std::abs(w.last_record().p_h[1] - held) < 1e-3);
+    QTest::keyClick(pad, Qt::Key_E);
+    QTRY_VERIFY(engage->isChecked());
+    QTest::qWait(500);
+    const double before = w.last_record().p_h[1];
+    QVERIFY(std::abs(before - held) < 2e-3);
+    QVERIFY2(w.apply_parameters(), qPrintable(w.last_error()));
+    QTest::qWait(800);
+    qInfo("p_h along y_b: held %.4f, re-engaged %.4f, after Apply %.4f", held, before,
+          w.last_record().p_h[1]);
+    QVERIFY(std::abs(w.last_record().p_h[1] - before) < 2e-3);
     w.pause();
   }
 };

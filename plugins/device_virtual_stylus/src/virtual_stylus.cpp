@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace teleop::vstylus {
 
@@ -54,7 +55,47 @@ VirtualStylus::VirtualStylus(const Params& p, int rate_hz, std::shared_ptr<Input
       alpha_(p.smoothing > 0.0 ? 1.0 - std::exp(-dt_ / p.smoothing) : 1.0),
       state_(std::move(state)),
       pos_(p.start),
-      filtered_(p.start) {}
+      filtered_(p.start) {
+  state_->live_devices.fetch_add(1);
+}
+
+VirtualStylus::~VirtualStylus() { state_->live_devices.fetch_sub(1); }
+
+void VirtualStylus::next_command(std::int64_t tick) noexcept {
+  CommandLog& log = state_->log;
+  if (last_tick_ < 0) {
+    // First tick. Another live device means the GUI is fast-forwarding a rebuilt Session while
+    // the old one (which recorded the run) still exists: replay. Alone: a new run, a new log.
+    replaying_ = state_->live_devices.load() > 1 && log.last_tick >= tick;
+    replay_at_ = 0;
+    if (!replaying_) {
+      log.size = 0;
+      log.last_tick = -1;
+      log.overflow = false;
+    }
+  }
+  if (replaying_ && tick <= log.last_tick) {
+    while (replay_at_ < log.size && log.changes[replay_at_].tick <= tick) {
+      cmd_ = log.changes[replay_at_++].command;
+    }
+    return;
+  }
+  replaying_ = false;  // caught up: live from here on, continuing the same log
+  PadCommand c;
+  if (state_->command.load(c)) cmd_ = c;  // else keep the previous command (writer busy)
+  const PadCommand* prev = log.size > 0 ? &log.changes[log.size - 1].command : nullptr;
+  const bool changed = !prev || prev->has_target != cmd_.has_target ||
+                       prev->engaged != cmd_.engaged ||
+                       std::memcmp(prev->target, cmd_.target, sizeof(cmd_.target)) != 0;
+  if (changed && !log.overflow) {
+    if (log.size < log.changes.size()) {
+      log.changes[log.size++] = {tick, cmd_};
+    } else {
+      log.overflow = true;  // replays after this point use the pad's live input
+    }
+  }
+  log.last_tick = tick;
+}
 
 Vec3 VirtualStylus::clamp_box(const Vec3& v) const noexcept {
   const Vec3 half = 0.5 * p_.workspace;
@@ -65,9 +106,8 @@ void VirtualStylus::read(std::int64_t tick, DeviceSample& out) noexcept {
   // Ticks may be skipped (overruns): integrate over the elapsed ticks, bounded.
   const std::int64_t steps =
       last_tick_ < 0 ? 0 : std::clamp<std::int64_t>(tick - last_tick_, 0, 1000);
+  next_command(tick);  // before last_tick_ moves: it needs to know the first read
   last_tick_ = tick;
-  PadCommand c;
-  if (state_->command.load(c)) cmd_ = c;  // else keep the previous command (writer busy)
   Vec3 target = p_.start;
   if (cmd_.has_target) {
     const Vec3 t(cmd_.target[0], cmd_.target[1], cmd_.target[2]);

@@ -8,7 +8,10 @@
 ///
 /// One InputState per plugin object: every Device the plugin creates uses it, so the pad keeps
 /// driving the stylus when the GUI rebuilds the Session (parameter changes, reset, scenario load).
+#include <atomic>
+#include <cstddef>
 #include <cstdint>
+#include <vector>
 
 #include "teleop/virtual_stylus/seqlock.h"
 
@@ -39,11 +42,32 @@ struct PadConfig {
   bool valid = false;                        ///< false until a device was created
 };
 
-/// The shared state. Each slot has exactly one writer thread at a time.
+/// One change of the pad's command, as the device read it at `tick`.
+struct CommandChange {
+  std::int64_t tick = 0;
+  PadCommand command;
+};
+
+/// The commands of the current run, so that a Session rebuilt by the GUI (Apply), which is
+/// fast-forwarded from t = 0 to the tick the old one reached, replays the operator's input instead
+/// of the pad's current one: with unchanged parameters it continues exactly where the old one was.
+/// Used by the devices only, on the loop thread (never by the pad). Preallocated; never grows.
+struct CommandLog {
+  static constexpr std::size_t kCapacity = 1u << 17;  ///< changes (~36 min of dragging at 60 Hz)
+  CommandLog() : changes(kCapacity) {}
+  std::vector<CommandChange> changes;  ///< the first `size` entries are valid, ticks increasing
+  std::size_t size = 0;
+  std::int64_t last_tick = -1;  ///< last tick a live device read (the log covers 0..last_tick)
+  bool overflow = false;        ///< full: later changes were not recorded
+};
+
+/// The shared state. Each seqlock has exactly one writer thread at a time.
 struct InputState {
-  Seqlock<PadCommand> command;   ///< written by the pad (GUI thread)
-  Seqlock<StylusStatus> status;  ///< written by the Device on the loop thread
-  Seqlock<PadConfig> config;     ///< written by the factory (the thread building the Session)
+  Seqlock<PadCommand> command;       ///< written by the pad (GUI thread)
+  Seqlock<StylusStatus> status;      ///< written by the Device on the loop thread
+  Seqlock<PadConfig> config;         ///< written by the factory (the thread building the Session)
+  std::atomic<int> live_devices{0};  ///< devices alive (created by the factory, destroyed anywhere)
+  CommandLog log;                    ///< loop thread only (see CommandLog)
 };
 
 }  // namespace teleop::vstylus

@@ -5,7 +5,8 @@
 /// towards it through a first-order smoothing filter and a speed limit, inside a workspace box
 /// around the start position, so a mouse jump never jumps the stylus. write() publishes the
 /// rendered force for display (nothing is felt). Without a pad (headless) nothing writes the
-/// target: the stylus holds still at `start`, disengaged.
+/// target: the stylus holds still at `start`, disengaged. The commands of the run are logged, so
+/// a Session the GUI rebuilds and fast-forwards (Apply) replays the operator's input.
 #include <cstdint>
 #include <memory>
 
@@ -37,6 +38,7 @@ class VirtualStylus final : public Device {
  public:
   /// `state` is shared with the pad (and with later devices of the same plugin object).
   VirtualStylus(const Params& p, int rate_hz, std::shared_ptr<InputState> state);
+  ~VirtualStylus() override;
 
   void read(std::int64_t tick, DeviceSample& out) noexcept override;
   void write(const Vec3& force) noexcept override;
@@ -54,9 +56,15 @@ class VirtualStylus final : public Device {
   std::shared_ptr<InputState> state_;
   Vec3 pos_;       ///< stylus position (rate-limited)
   Vec3 filtered_;  ///< smoothed target
+  /// The command for `tick`: replayed from the log while this device re-runs ticks another live
+  /// device already ran (a rebuilt Session being fast-forwarded), else the pad's, recorded.
+  void next_command(std::int64_t tick) noexcept;
+
   PadCommand cmd_;
   bool engaged_ = false;
   std::int64_t last_tick_ = -1;
+  bool replaying_ = false;     ///< decided at the first read()
+  std::size_t replay_at_ = 0;  ///< next log entry to apply while replaying
 };
 
 /// Validates `values`, publishes the pad configuration into `state` and builds the device.
