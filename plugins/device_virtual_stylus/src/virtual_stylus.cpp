@@ -148,6 +148,8 @@ std::unique_ptr<Device> create_device(const ParamValues& values, const BlockCont
   const ParamValues v = resolve_params("device.virtual_stylus", param_table(), values);
   if (ctx.rate_hz <= 0) throw ConfigError("device.virtual_stylus: control rate must be positive");
   if (!state) state = std::make_shared<InputState>();
+  // The first device of this state: no device reads the log yet, so it can be sized here.
+  if (state->log.changes.empty()) state->log.changes.resize(CommandLog::kCapacity);
   const Params p = params_from(v);
   PadConfig cfg;
   for (int i = 0; i < 3; ++i) {

@@ -54,7 +54,8 @@ struct CommandChange {
 /// Used by the devices only, on the loop thread (never by the pad). Preallocated; never grows.
 struct CommandLog {
   static constexpr std::size_t kCapacity = 1u << 17;  ///< changes (~36 min of dragging at 60 Hz)
-  CommandLog() : changes(kCapacity) {}
+  /// kCapacity entries, allocated by the factory that creates the first device (not before: the
+  /// plugin object, and so this state, exists in every process that loads the plugin).
   std::vector<CommandChange> changes;  ///< the first `size` entries are valid, ticks increasing
   std::size_t size = 0;
   std::int64_t last_tick = -1;  ///< last tick a live device read (the log covers 0..last_tick)
