@@ -22,12 +22,19 @@ add_library(teleop-gui SHARED
   urdf_model.cpp)
 target_include_directories(teleop-gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teleop-gui PUBLIC
-  teleop_plugin_host teleop_engine Qt6::Widgets Qt6::OpenGLWidgets Qt6::PrintSupport
+  teleop_plugin_host teleop_engine teleop_plugin_sdk_gui Qt6::Widgets Qt6::OpenGLWidgets Qt6::PrintSupport
   QCustomPlotQt6::QCustomPlotQt6 assimp::assimp urdfdom::urdfdom_model PkgConfig::OSG)
 find_package(Threads REQUIRED)
 target_link_libraries(teleop-gui PRIVATE Threads::Threads)
-set_target_properties(teleop-gui PROPERTIES OUTPUT_NAME teleop-gui)
-install(TARGETS teleop-gui LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# A private library of the console (dlopen()ed, linked by nothing else): it lives in
+# lib/teleop-console/, not on the linker path, in the build tree as in the install tree.
+set(TELEOP_GUI_SUBDIR "${CMAKE_INSTALL_LIBDIR}/teleop-console")
+set_target_properties(teleop-gui PROPERTIES
+  OUTPUT_NAME teleop-gui
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${TELEOP_GUI_SUBDIR}
+  INSTALL_RPATH "$ORIGIN/.."      # lib/, where project shared libraries go (none needed today)
+  TELEOP_PRIVATE_LIBRARY ON)      # packaging/: no ldconfig trigger for it
+install(TARGETS teleop-gui LIBRARY DESTINATION ${TELEOP_GUI_SUBDIR})
 set(TELEOP_GUI_BUILT ON PARENT_SCOPE)
-# teleop-console finds this library at <exe dir>/../${CMAKE_INSTALL_LIBDIR}.
-target_compile_definitions(teleop-console PRIVATE TELEOP_GUI_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+# teleop-console finds this library at <exe dir>/../${TELEOP_GUI_SUBDIR}.
+target_compile_definitions(teleop-console PRIVATE TELEOP_GUI_LIBDIR="${TELEOP_GUI_SUBDIR}")

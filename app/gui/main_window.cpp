@@ -18,6 +18,7 @@
 #include <QMessageBox>
 #include <QPushButton>
 #include <QSettings>
+#include <QStackedWidget>
 #include <QStandardPaths>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -31,6 +32,7 @@
 #include "scene_view.h"
 #include "teleop/core/types.h"
 #include "teleop/engine/session.h"
+#include "teleop/sdk/gui_panel.h"
 
 namespace teleop::gui {
 
@@ -133,6 +135,15 @@ MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainW
   addDockWidget(Qt::LeftDockWidgetArea, params_dock);
   connect(params_, &ParamsPanel::apply_requested, this, [this] { apply_parameters(); });
   resizeDocks({params_dock, plot_dock}, {270, 470}, Qt::Horizontal);
+
+  // Device dock: the panel a device plugin provides (hidden when it provides none).
+  device_stack_ = new QStackedWidget(this);
+  device_dock_ = new QDockWidget(tr("Device"), this);
+  device_dock_->setObjectName(QStringLiteral("deviceDock"));
+  device_dock_->setWidget(device_stack_);
+  addDockWidget(Qt::LeftDockWidgetArea, device_dock_);
+  splitDockWidget(params_dock, device_dock_, Qt::Vertical);
+  device_dock_->hide();
 
   // Status bar.
   st_time_ = new QLabel(this);
@@ -272,11 +283,47 @@ std::unique_ptr<Session> MainWindow::make_session(const Scenario& sc) {
   return std::make_unique<Session>(sc, registry_, resource_dir_.toStdString());
 }
 
-bool MainWindow::open_scenario(const QString& path) {
+QWidget* MainWindow::device_panel() const {
+  if (!has_scenario_) return nullptr;
+  const auto it = device_panels_.find(scenario_.device.plugin);
+  return it == device_panels_.end() ? nullptr : it->second;
+}
+
+void MainWindow::update_device_panel(const Scenario& sc) {
+  auto it = device_panels_.find(sc.device.plugin);
+  if (it == device_panels_.end()) {  // first use of this plugin: ask it for a panel, once
+    QWidget* panel = nullptr;
+    QString title = tr("Device");
+    if (auto* ext = qobject_cast<sdk::GuiPanelPlugin*>(
+            host_.instance(BlockKind::kDevice, sc.device.plugin))) {
+      panel = ext->create_panel(device_stack_);
+      title = ext->panel_title();
+      if (panel) {
+        panel->setProperty("teleop_panel_title", title);
+        device_stack_->addWidget(panel);
+      }
+    }
+    it = device_panels_.emplace(sc.device.plugin, panel).first;
+  }
+  if (it->second) {
+    device_stack_->setCurrentWidget(it->second);
+    device_dock_->setWindowTitle(it->second->property("teleop_panel_title").toString());
+    if (!device_dock_->isVisible()) {
+      device_dock_->show();
+      resizeDocks({device_dock_}, {380}, Qt::Vertical);  // room for the pad under the editors
+    }
+  } else {
+    device_dock_->hide();
+  }
+}
+
+bool MainWindow::open_scenario(const QString& path, const QStringList& sets) {
   Scenario sc;
   std::unique_ptr<Session> session;
   try {
-    sc = load_scenario(path.toStdString(), {}, registry_);
+    std::vector<std::string> overrides;
+    for (const QString& s : sets) overrides.push_back(s.toStdString());
+    sc = load_scenario(path.toStdString(), overrides, registry_);
     session = make_session(sc);
   } catch (const ScenarioError& e) {
     show_error(tr("Scenario not loaded"),
@@ -302,6 +349,7 @@ bool MainWindow::open_scenario(const QString& path) {
   configure_plots(plots_, sc);
   scene_->set_scenario(sc, resource_dir_);
   params_->set_scenario(sc);
+  update_device_panel(sc);
   setWindowTitle(tr("%1 — Teleop Console").arg(QString::fromStdString(sc.name)));
   start_pause_->setText(tr("&Start"));
   add_recent(QFileInfo(path).absoluteFilePath());
@@ -309,14 +357,14 @@ bool MainWindow::open_scenario(const QString& path) {
   return true;
 }
 
-bool MainWindow::open_default_scenario() {
+bool MainWindow::open_default_scenario(const QStringList& sets) {
   const QStringList files = scenario_files();
   for (const QString& name : host::default_scenario_preference()) {
     for (const QString& f : files) {
-      if (QFileInfo(f).completeBaseName() == name) return open_scenario(f);
+      if (QFileInfo(f).completeBaseName() == name) return open_scenario(f, sets);
     }
   }
-  return !files.isEmpty() && open_scenario(files.first());
+  return !files.isEmpty() && open_scenario(files.first(), sets);
 }
 
 QString MainWindow::scenario_name() const {
@@ -387,6 +435,7 @@ bool MainWindow::apply_parameters() {
   runner_->reconfigure(std::move(session));
   scenario_ = sc;
   if (remote_changed) scene_->set_scenario(sc, resource_dir_);
+  update_device_panel(sc);
   last_error_.clear();
   params_->show_status(
       tr("Applied at the tick boundary after t = %1 s.").arg(runner_->sim_time(), 0, 'f', 3),
