@@ -39,7 +39,11 @@ outcomes(ok_c C-virtual-feedback-saturation success)
 check("B's median MD (${md_b} N) > C's (${md_c} N)" md_b GREATER md_c)
 check("B's median delta-f (${df_b} N) > C's (${df_c} N)" df_b GREATER df_c)
 check("C: 3 successes, no safety stop" stops_c EQUAL 0 AND ok_c EQUAL 3)
-check("C's median MD (${md_c} N) < 2.5 N" md_c LESS 2.5)
+check("B's median MD (${md_b} N) >= 20 N and delta-f (${df_b} N) >= 40 N" md_b GREATER_EQUAL 20
+      AND df_b GREATER_EQUAL 40)
+check("C's median delta-f (${df_c} N) <= 15 N" df_c LESS_EQUAL 15)
+# C's mean sits near the saturation plateau f_th (1 + K_eq/K_e) ~ 12.4 N (docs/experiment.md).
+check("C's median MD (${md_c} N) < 6 N" md_c LESS 6)
 # f_th = 12 N bounds C's peak up to the transition overshoot.
 check("C's median peak (${peak_c} N) within f_th + 6 N" peak_c GREATER -18)
 check("freehand reproduces the human mean (MD ${md_f} N)" md_f LESS 1.0)
