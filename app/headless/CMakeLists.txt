@@ -14,6 +14,7 @@ qt_add_resources(teleop-console default_scenario
   PREFIX "/scenarios"
   BASE ${PROJECT_SOURCE_DIR}/resources/scenarios
   FILES
+    ${PROJECT_SOURCE_DIR}/resources/scenarios/C-virtual-feedback-saturation.yaml
     ${PROJECT_SOURCE_DIR}/resources/scenarios/ideal-wall-demo.yaml
     ${PROJECT_SOURCE_DIR}/resources/scenarios/ideal-wall-demo-stylus.csv)
 install(TARGETS teleop-console RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

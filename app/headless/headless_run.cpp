@@ -24,7 +24,7 @@ void print_err(const QString& s) { std::fprintf(stderr, "teleop-console: %s\n", 
 
 // Copies the embedded default scenario and its data into `dir` and returns the YAML path, so
 // the output directory holds the exact inputs of the run.
-QString materialize_default(const QString& dir) {
+QString materialize_default(const QString& dir, const QString& name) {
   QDir().mkpath(dir);
   const QDir embedded(QStringLiteral(":/scenarios"));
   for (const QString& name : embedded.entryList(QDir::Files)) {
@@ -35,7 +35,7 @@ QString materialize_default(const QString& dir) {
     }
     QFile::setPermissions(target, QFile::ReadOwner | QFile::WriteOwner | QFile::ReadGroup | QFile::ReadOther);
   }
-  return QDir(dir).filePath(default_scenario_name() + ".yaml");
+  return QDir(dir).filePath(name + ".yaml");
 }
 
 }  // namespace
@@ -49,7 +49,15 @@ void load_plugins(host::PluginHost& host, BlockRegistry& registry, const QString
   }
 }
 
-QString default_scenario_name() { return host::default_scenario_preference().last(); }
+QString default_scenario_name(const BlockRegistry* registry) {
+  const QStringList prefs = host::default_scenario_preference();
+  if (registry == nullptr) return prefs.first();
+  const bool has_c = registry->find(BlockKind::kRemote, "simbody_arm") != nullptr &&
+                     registry->find(BlockKind::kDevice, "simulated_operator") != nullptr &&
+                     registry->find(BlockKind::kFeedback, "virtual_spring_damper") != nullptr &&
+                     registry->find(BlockKind::kController, "admittance") != nullptr;
+  return has_c ? prefs.first() : prefs.last();
+}
 
 int list_plugins(const QStringList& plugin_dirs) {
   host::PluginHost host;
@@ -137,8 +145,9 @@ int run_headless(const HeadlessOptions& opt) {
     QString out_dir = opt.out_dir;
     QString scenario_path = host::resolve_scenario(opt.scenario);  // bare name: user, then installed
     if (scenario_path.isEmpty()) {
-      if (out_dir.isEmpty()) out_dir = QStringLiteral("results/") + default_scenario_name();
-      scenario_path = materialize_default(QDir(out_dir).filePath(QStringLiteral("inputs")));
+      const QString name = default_scenario_name(&registry);
+      if (out_dir.isEmpty()) out_dir = QStringLiteral("results/") + name;
+      scenario_path = materialize_default(QDir(out_dir).filePath(QStringLiteral("inputs")), name);
     }
     const Scenario scenario = load_scenario(scenario_path.toStdString(), sets, registry);
     if (out_dir.isEmpty()) {

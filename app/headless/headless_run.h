@@ -3,6 +3,8 @@
 #include <QString>
 #include <QStringList>
 
+#include "teleop/engine/registry.h"
+
 namespace teleop {
 class BlockRegistry;
 namespace host {
@@ -37,7 +39,9 @@ int list_plugins(const QStringList& plugin_dirs);
 /// as Markdown; docs/scenarios.md embeds this output. Returns 0.
 int print_parameter_reference(const QStringList& plugin_dirs);
 
-/// Name of the embedded default scenario (":/scenarios/<name>.yaml").
-QString default_scenario_name();
+/// Name of the embedded default scenario (":/scenarios/<name>.yaml"): the paper's proposal
+/// (scenario C) when `registry` has the blocks it needs (the Simbody arm and the simulated
+/// operator), else the ideal-wall demo. Without a registry: the preferred name.
+QString default_scenario_name(const BlockRegistry* registry = nullptr);
 
 }  // namespace teleop::app

@@ -59,7 +59,8 @@ int main(int argc, char** argv) {
   cli.setApplicationDescription(
       QStringLiteral(
           "Teleop Console: haptic bilateral teleoperation of admittance-controlled robots.\n"
-          "Without --scenario it runs the embedded default scenario (%1).\n\n"
+          "Without --scenario it runs the embedded default scenario (%1; the ideal-wall demo\n"
+          "when the Simbody arm plugin is missing).\n\n"
           "Batch mode (docs/batch.md):\n"
           "  teleop-console --headless --batch --scenarios A,B,C[,freehand] --trials N --jobs J\n"
           "                 --out DIR [--shard i/n] [--seed BASE] [--duration S] [--set k=v ...]\n"

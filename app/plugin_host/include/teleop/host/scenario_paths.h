@@ -18,8 +18,8 @@ QString installed_scenario_dir();
 QStringList scenario_search_path();
 
 /// Scenario names (file stems) the console opens by default, most preferred first: the paper's
-/// proposal (scenario C) once it is installed, then the ideal-wall demo, which is also the
-/// scenario embedded in the executable for headless runs without --scenario.
+/// proposal (scenario C), then the ideal-wall demo (no Simbody needed). Both are also embedded in
+/// the executable for headless runs without --scenario.
 QStringList default_scenario_preference();
 
 /// Resolves the --scenario argument. An empty argument stays empty (the embedded default). A
