@@ -179,6 +179,7 @@ void RunWriter::add(const TickRecord& r) noexcept {
   log_.integer(r.engaged);
   log_.integer(r.events, true);
   handwriting_.add(r);
+  if (sink_ != nullptr) sink_->add(r);
   if (r.normal_force > kTraceForceThreshold) {
     trace_.number(r.t);
     trace_.number(r.tip_surface[0]);
@@ -227,10 +228,18 @@ std::string metrics_json(const Session& session, double wall_seconds,
   return s + "}\n";
 }
 
+void RunWriter::annotate(const std::string& key, const std::string& text) {
+  notes_.emplace_back(key, text);
+}
+
 void RunWriter::finish(const Session& session, double wall_seconds) {
   log_.close();
   trace_.close();
   std::string events;
+  for (const auto& [key, text] : notes_) {
+    events += "{\"t\": 0, \"tick\": 0, \"kind\": " + json_string(key) +
+              ", \"value\": 0, \"action\": " + json_string(text) + "}\n";
+  }
   const double dt = 1.0 / session.scenario().rate_hz;
   for (int i = 0; i < session.event_count(); ++i) {
     const SessionEventRecord& e = session.event(i);
@@ -246,7 +255,12 @@ void RunWriter::finish(const Session& session, double wall_seconds) {
   write_text(fs::path(dir_) / "events.jsonl", events);
   const HandwritingSummary hw = handwriting_.summarize(
       session.intended_strokes(), session.mapping_params(), session.mapping_state());
-  write_text(fs::path(dir_) / "metrics.json", metrics_json(session, wall_seconds, &hw));
+  std::string metrics = metrics_json(session, wall_seconds, &hw);
+  std::string notes;
+  for (const auto& [key, text] : notes_)
+    notes += "  " + json_string(key) + ": " + json_string(text) + ",\n";
+  metrics.insert(metrics.rfind("  \"events\": "), notes);
+  write_text(fs::path(dir_) / "metrics.json", metrics);
 }
 
 }  // namespace teleop

@@ -37,6 +37,7 @@ auto create(const Scenario& sc, const BlockRegistry& reg, BlockKind kind, const 
 }
 
 V3 v3(const Vec3& v) noexcept { return {v.x(), v.y(), v.z()}; }
+std::array<double, 4> q4(const Quat& q) noexcept { return {q.x(), q.y(), q.z(), q.w()}; }
 
 }  // namespace
 
@@ -190,6 +191,10 @@ void Session::tick(TickRecord& out) noexcept {
   out.contact_state = static_cast<std::uint8_t>(cs);
   out.engaged = mout.engaged;
   out.events = events;
+  out.stylus_q = q4(last_sample_.stylus.q);
+  out.q_ee = q4(remote_state_.ee.q);
+  out.q_c = q4(ctrl_out_.q_c);
+  out.m_ee = v3(remote_state_.sensor.torque);
   metrics_.add(out, activations);
   ++next_tick_;
 }

@@ -5,6 +5,7 @@
 /// shortest round-trip form), so logs are byte-identical across runs with the same inputs.
 #include <cstdio>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "teleop/engine/handwriting.h"
@@ -42,6 +43,15 @@ class CsvFile {
 /// Minimum normal force for a tick to count as written chalk (N).
 inline constexpr double kTraceForceThreshold = 0.2;
 
+/// Receives every tick a RunWriter writes, on the same (writer) thread, e.g. the HDF5 episode
+/// recorder. add() must not throw; it may do I/O (it never runs on the loop thread).
+class TickSink {
+ public:
+  virtual ~TickSink() = default;
+  /// One tick, in order.
+  virtual void add(const TickRecord& r) noexcept = 0;
+};
+
 /// Streams TickRecords into the output directory of one run.
 class RunWriter {
  public:
@@ -52,12 +62,19 @@ class RunWriter {
   /// Writes events.jsonl and metrics.json, closes the CSVs. Throws std::runtime_error.
   void finish(const Session& session, double wall_seconds);
   const std::string& out_dir() const { return dir_; }
+  /// Forwards every later tick to `sink` too (nullptr: none); `sink` must outlive the run.
+  void attach(TickSink* sink) noexcept { sink_ = sink; }
+  /// Adds `"key": "text"` to metrics.json and a `{"kind": key, "action": text}` line at the top
+  /// of events.jsonl (e.g. that the operator side is open loop). Call before finish().
+  void annotate(const std::string& key, const std::string& text);
 
  private:
   std::string dir_;
   CsvFile log_;
   CsvFile trace_;
   HandwritingRecorder handwriting_;
+  TickSink* sink_ = nullptr;
+  std::vector<std::pair<std::string, std::string>> notes_;
 };
 
 /// Column names of log.csv, in order.

@@ -29,6 +29,11 @@ struct TickRecord {
   std::uint8_t contact_state = 0;     ///< ContactState
   std::uint8_t engaged = 0;
   std::uint32_t events = 0;           ///< RemoteEvent bits and session events
+  // Orientations and torque, for HDF5 episodes (docs/recording.md); quaternions x, y, z, w.
+  std::array<double, 4> stylus_q{0, 0, 0, 1};  ///< stylus orientation, device frame H_b
+  std::array<double, 4> q_ee{0, 0, 0, 1};      ///< measured end-effector orientation, R_b
+  std::array<double, 4> q_c{0, 0, 0, 1};       ///< commanded orientation, R_b
+  V3 m_ee{};  ///< raw wrist F/T torque, sensor (= end-effector) frame R_e (N m)
 };
 
 /// Session-level bits of TickRecord::events (above the RemoteEvent bits).
