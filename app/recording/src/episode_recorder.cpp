@@ -1,0 +1,364 @@
+#include "teleop/recording/episode_recorder.h"
+
+#include <cmath>
+#include <cstring>
+#include <stdexcept>
+
+#include "teleop/recording/h5.h"
+
+namespace teleop::recording {
+
+namespace {
+
+constexpr hsize_t kChunkRows = 1000;
+constexpr unsigned kDeflateLevel = 4;
+
+void set_string_attr(hid_t obj, const char* name, const std::string& value) {
+  h5::Id type(H5Tcopy(H5T_C_S1));
+  H5Tset_size(type.get(), H5T_VARIABLE);
+  H5Tset_cset(type.get(), H5T_CSET_UTF8);
+  h5::Id space(H5Screate(H5S_SCALAR));
+  if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
+  h5::Id a(H5Acreate2(obj, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
+  const char* p = value.c_str();
+  if (!a || H5Awrite(a.get(), type.get(), &p) < 0) {
+    throw std::runtime_error(std::string("cannot write the attribute '") + name + "'");
+  }
+}
+
+template <typename T>
+void set_number_attr(hid_t obj, const char* name, hid_t file_type, hid_t mem_type, T value) {
+  h5::Id space(H5Screate(H5S_SCALAR));
+  if (H5Aexists(obj, name) > 0) H5Adelete(obj, name);
+  h5::Id a(H5Acreate2(obj, name, file_type, space.get(), H5P_DEFAULT, H5P_DEFAULT));
+  if (!a || H5Awrite(a.get(), mem_type, &value) < 0) {
+    throw std::runtime_error(std::string("cannot write the attribute '") + name + "'");
+  }
+}
+
+// numpy/h5py's boolean: an int8 enum {FALSE = 0, TRUE = 1} (what ACT's `attrs['sim'] = True`
+// writes).
+void set_bool_attr(hid_t obj, const char* name, bool value) {
+  h5::Id type(H5Tenum_create(H5T_NATIVE_INT8));
+  signed char f = 0, t = 1;
+  H5Tenum_insert(type.get(), "FALSE", &f);
+  H5Tenum_insert(type.get(), "TRUE", &t);
+  const signed char v = value ? 1 : 0;
+  set_number_attr(obj, name, type.get(), type.get(), v);
+}
+
+// One extendible dataset and its buffer of not-yet-written rows.
+struct Column {
+  h5::Id dset;
+  hid_t mem_type = -1;
+  size_t cols = 1;
+  size_t elem = 8;
+  int rank = 1;
+  std::vector<unsigned char> buf;
+  hsize_t buffered = 0;
+  hsize_t written = 0;
+
+  template <typename T>
+  void put(const T* v) noexcept {
+    std::memcpy(buf.data() + buffered * cols * elem, v, cols * elem);
+    ++buffered;
+  }
+  // Appends the buffered rows to the file. Returns false on an HDF5 error.
+  bool write() noexcept {
+    if (buffered == 0) return true;
+    const hsize_t dims[2] = {written + buffered, cols};
+    if (H5Dset_extent(dset.get(), dims) < 0) return false;
+    h5::Id fspace(H5Dget_space(dset.get()));
+    const hsize_t start[2] = {written, 0};
+    const hsize_t count[2] = {buffered, cols};
+    if (H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0) {
+      return false;
+    }
+    h5::Id mspace(H5Screate_simple(rank, count, nullptr));
+    if (H5Dwrite(dset.get(), mem_type, mspace.get(), fspace.get(), H5P_DEFAULT, buf.data()) < 0) {
+      return false;
+    }
+    written += buffered;
+    buffered = 0;
+    return true;
+  }
+};
+
+struct Attr {
+  const char* key;
+  std::string value;
+};
+
+}  // namespace
+
+struct EpisodeRecorder::Impl {
+  h5::Id file, raw, obs;
+  bool deflate = false;
+  // /raw/
+  Column t, tick, stylus, stylus_q, p_h, p_d, p_c, p_ee, f_e, f_ee, f_h, sat, contact, engaged,
+      events;
+  // ACT
+  bool act_ready = false;
+  bool qpos_is_joints = true;
+  size_t dof = 0;
+  Column act_t, qpos, qvel, effort, ee_pose, ft_wrench, action;
+  std::array<double, 7> prev_q{};
+  bool have_prev = false;
+
+  Column make(hid_t group, const char* name, size_t cols, hid_t file_type, hid_t mem_type,
+              std::initializer_list<Attr> attrs) {
+    Column c;
+    c.cols = cols;
+    c.rank = cols > 1 ? 2 : 1;
+    c.mem_type = mem_type;
+    c.elem = H5Tget_size(mem_type);
+    c.buf.resize(kChunkRows * c.cols * c.elem);
+    const hsize_t dims[2] = {0, cols}, maxdims[2] = {H5S_UNLIMITED, cols};
+    const hsize_t chunk[2] = {kChunkRows, cols};
+    h5::Id space(H5Screate_simple(c.rank, dims, maxdims));
+    h5::Id dcpl(H5Pcreate(H5P_DATASET_CREATE));
+    H5Pset_chunk(dcpl.get(), c.rank, chunk);
+    if (deflate) H5Pset_deflate(dcpl.get(), kDeflateLevel);
+    c.dset = h5::Id(
+        H5Dcreate2(group, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
+    if (!c.dset) throw std::runtime_error(std::string("cannot create the dataset '") + name + "'");
+    for (const Attr& a : attrs) set_string_attr(c.dset.get(), a.key, a.value);
+    return c;
+  }
+
+  std::vector<Column*> columns() {
+    std::vector<Column*> v = {&t,   &tick, &stylus, &stylus_q, &p_h,     &p_d,     &p_c,   &p_ee,
+                              &f_e, &f_ee, &f_h,    &sat,      &contact, &engaged, &events};
+    if (act_ready) {
+      for (Column* c : {&act_t, &qpos, &qvel, &effort, &ee_pose, &ft_wrench, &action})
+        v.push_back(c);
+    }
+    return v;
+  }
+
+  void make_act(const TickRecord& r, double rate) {
+    qpos_is_joints = r.joint_count > 0;
+    dof = qpos_is_joints ? r.joint_count : 3;
+    const hid_t d = H5T_IEEE_F64LE, m = H5T_NATIVE_DOUBLE;
+    const std::string qsrc = qpos_is_joints
+                                 ? "measured joint positions (TickRecord::joints)"
+                                 : "the remote has no joints (Cartesian point robot): p_ee x, y, z";
+    act_t = make(obs.get(), "t", 1, d, m, {{"units", "s"}, {"description", "time of each row"}});
+    qpos = make(obs.get(), "qpos", dof, d, m,
+                {{"units", qpos_is_joints ? "rad" : "m"}, {"description", qsrc}});
+    qvel = make(obs.get(), "qvel", dof, d, m,
+                {{"units", qpos_is_joints ? "rad/s" : "m/s"},
+                 {"description",
+                  "backward difference of qpos at the record rate: (qpos[i] - "
+                  "qpos[i-1]) * record_rate_hz; row 0 is zero"}});
+    effort = make(obs.get(), "effort", dof, d, m,
+                  {{"units", "N m"},
+                   {"description", "joint efforts: not available from the remote plugins, zeros"}});
+    set_bool_attr(effort.dset.get(), "available", false);
+    ee_pose = make(obs.get(), "ee_pose", 7, d, m,
+                   {{"units", "m, unit quaternion"},
+                    {"frame", "robot base R_b"},
+                    {"columns", "x, y, z, qx, qy, qz, qw (measured end-effector pose)"}});
+    ft_wrench = make(obs.get(), "ft_wrench", 6, d, m,
+                     {{"units", "N, N m"},
+                      {"frame", "end-effector / sensor frame R_e"},
+                      {"columns",
+                       "fx, fy, fz (gravity-compensated contact force f_ee), "
+                       "tx, ty, tz (raw wrist torque)"}});
+    action = make(file.get(), "action", 7, d, m,
+                  {{"units", "m, unit quaternion"},
+                   {"frame", "robot base R_b"},
+                   {"columns", "x, y, z, qx, qy, qz, qw (commanded compliant pose p_c, q_c)"}});
+    (void)rate;
+    act_ready = true;
+  }
+};
+
+int decimation(int rate_hz, double record_rate_hz) {
+  const double n = rate_hz / record_rate_hz;
+  if (!(record_rate_hz > 0) || record_rate_hz > rate_hz || std::abs(n - std::round(n)) > 1e-9) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf,
+                  "--record-rate %g: expected a rate that divides the control rate %d Hz "
+                  "(e.g. 50, 100, %d)",
+                  record_rate_hz, rate_hz, rate_hz);
+    throw std::invalid_argument(buf);
+  }
+  return static_cast<int>(std::lround(n));
+}
+
+EpisodeRecorder::EpisodeRecorder(const std::string& path, const EpisodeInfo& info)
+    : path_(path),
+      impl_(std::make_unique<Impl>()),
+      decimation_(decimation(info.rate_hz, info.record_rate_hz)),
+      record_rate_hz_(info.record_rate_hz),
+      flush_interval_(std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+          std::chrono::duration<double>(info.flush_interval_s))) {
+  h5::quiet_errors();
+  Impl& m = *impl_;
+  unsigned config = 0;
+  m.deflate = H5Zfilter_avail(H5Z_FILTER_DEFLATE) > 0 &&
+              H5Zget_filter_info(H5Z_FILTER_DEFLATE, &config) >= 0 &&
+              (config & H5Z_FILTER_CONFIG_ENCODE_ENABLED) != 0;
+  // No free-space reuse: a chunk rewritten after a flush never lands where the on-disk index of
+  // the last flush still points, so a killed run keeps a readable file (docs/recording.md).
+  h5::Id fcpl(H5Pcreate(H5P_FILE_CREATE));
+  H5Pset_file_space_strategy(fcpl.get(), H5F_FSPACE_STRATEGY_NONE, 0, 1);
+  m.file = h5::Id(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT));
+  if (!m.file) throw std::runtime_error(path + ": cannot create the episode file");
+  try {
+    const hid_t root = m.file.get();
+    set_bool_attr(root, "sim", info.sim);
+    set_bool_attr(root, "complete", false);
+    set_bool_attr(root, "compressed", m.deflate);
+    set_string_attr(root, "scenario_name", info.scenario_name);
+    set_string_attr(root, "scenario_yaml", info.scenario_yaml);
+    set_string_attr(root, "console_version", info.console_version);
+    set_string_attr(root, "layout",
+                    "ALOHA/ACT episode + /raw/ full-rate streams (docs/recording.md)");
+    set_number_attr(root, "seed", H5T_STD_U64LE, H5T_NATIVE_UINT64, info.seed);
+    set_number_attr(root, "rate_hz", H5T_STD_I32LE, H5T_NATIVE_INT, info.rate_hz);
+    set_number_attr(root, "record_rate_hz", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, info.record_rate_hz);
+    std::string all;
+    for (const auto& [section, plugin] : info.plugins) {
+      set_string_attr(root, (section + "_plugin").c_str(), plugin);
+      all += (all.empty() ? "" : "; ") + section + "=" + plugin;
+    }
+    set_string_attr(root, "plugins", all);
+    for (const auto& [k, v] : info.attributes) set_string_attr(root, k.c_str(), v);
+
+    m.raw = h5::Id(H5Gcreate2(root, "raw", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    m.obs = h5::Id(H5Gcreate2(root, "observations", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    if (!m.raw || !m.obs) throw std::runtime_error("cannot create the groups");
+    const hid_t g = m.raw.get(), d = H5T_IEEE_F64LE, n = H5T_NATIVE_DOUBLE;
+    const hid_t u8 = H5T_STD_U8LE, nu8 = H5T_NATIVE_UINT8;
+    auto v3 = [&](const char* name, const char* units, const char* frame, const char* what) {
+      return m.make(
+          g, name, 3, d, n,
+          {{"units", units}, {"frame", frame}, {"columns", "x, y, z"}, {"description", what}});
+    };
+    m.t = m.make(g, "t", 1, d, n, {{"units", "s"}, {"description", "tick / rate_hz"}});
+    m.tick = m.make(g, "tick", 1, H5T_STD_I64LE, H5T_NATIVE_INT64, {{"description", "tick index"}});
+    m.stylus = v3("stylus", "m", "device base H_b", "stylus position (last valid sample)");
+    m.stylus_q = m.make(g, "stylus_q", 4, d, n,
+                        {{"units", "unit quaternion"},
+                         {"frame", "device base H_b"},
+                         {"columns", "qx, qy, qz, qw"},
+                         {"description", "stylus orientation"}});
+    m.p_h = v3("p_h", "m", "robot base R_b", "filtered desired position");
+    m.p_d = v3("p_d", "m", "robot base R_b", "reference after saturation");
+    m.p_c = v3("p_c", "m", "robot base R_b", "commanded compliant position");
+    m.p_ee = v3("p_ee", "m", "robot base R_b", "measured end-effector position");
+    m.f_e = v3("f_e", "N", "robot base R_b", "measured contact force (gravity-compensated)");
+    m.f_ee = v3("f_ee", "N", "end-effector R_e", "the same force in the end-effector frame");
+    m.f_h = v3("f_h", "N", "device base H_b", "force rendered on the device");
+    m.sat = m.make(g, "sat", 3, u8, nu8,
+                   {{"columns", "x, y, z"}, {"description", "per-axis saturation flags"}});
+    m.contact = m.make(
+        g, "contact_state", 1, u8, nu8,
+        {{"description", "ContactState: 0 no contact, 1 collision, 2 penetration, 3 saturation"}});
+    m.engaged = m.make(g, "engaged", 1, u8, nu8, {{"description", "teleoperation engaged"}});
+    m.events = m.make(g, "events", 1, H5T_STD_U32LE, H5T_NATIVE_UINT32,
+                      {{"description", "RemoteEvent and SessionEvent bits (tick_record.h)"}});
+    if (H5Fflush(root, H5F_SCOPE_LOCAL) < 0) throw std::runtime_error("cannot flush");
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": " + e.what());
+  }
+  last_flush_ = std::chrono::steady_clock::now();
+}
+
+EpisodeRecorder::~EpisodeRecorder() = default;
+
+void EpisodeRecorder::add(const TickRecord& r) noexcept {
+  Impl& m = *impl_;
+  if (error_ != nullptr) return;
+  auto full = [this](Column& c) {
+    if (c.buffered == kChunkRows && !c.write()) error_ = "cannot append rows";
+  };
+  m.t.put(&r.t);
+  m.tick.put(&r.tick);
+  m.stylus.put(r.stylus.data());
+  m.stylus_q.put(r.stylus_q.data());
+  m.p_h.put(r.p_h.data());
+  m.p_d.put(r.p_d.data());
+  m.p_c.put(r.p_c.data());
+  m.p_ee.put(r.p_ee.data());
+  m.f_e.put(r.f_e.data());
+  m.f_ee.put(r.f_ee.data());
+  m.f_h.put(r.f_h.data());
+  m.sat.put(r.sat.data());
+  m.contact.put(&r.contact_state);
+  m.engaged.put(&r.engaged);
+  m.events.put(&r.events);
+  for (Column* c : {&m.t, &m.tick, &m.stylus, &m.stylus_q, &m.p_h, &m.p_d, &m.p_c, &m.p_ee, &m.f_e,
+                    &m.f_ee, &m.f_h, &m.sat, &m.contact, &m.engaged, &m.events})
+    full(*c);
+  ++raw_rows_;
+
+  if (r.tick % decimation_ == 0) {
+    if (!m.act_ready) {
+      try {
+        m.make_act(r, record_rate_hz_);
+      } catch (...) {
+        error_ = "cannot create the ACT datasets";
+        return;
+      }
+    }
+    std::array<double, 7> q{};
+    for (size_t j = 0; j < m.dof; ++j) q[j] = m.qpos_is_joints ? r.joints[j] : r.p_ee[j];
+    std::array<double, 7> qd{}, zero{};
+    if (m.have_prev) {
+      for (size_t j = 0; j < m.dof; ++j) qd[j] = (q[j] - m.prev_q[j]) * record_rate_hz_;
+    }
+    m.prev_q = q;
+    m.have_prev = true;
+    const double ee[7] = {r.p_ee[0], r.p_ee[1], r.p_ee[2], r.q_ee[0],
+                          r.q_ee[1], r.q_ee[2], r.q_ee[3]};
+    const double ft[6] = {r.f_ee[0], r.f_ee[1], r.f_ee[2], r.m_ee[0], r.m_ee[1], r.m_ee[2]};
+    const double act[7] = {r.p_c[0], r.p_c[1], r.p_c[2], r.q_c[0], r.q_c[1], r.q_c[2], r.q_c[3]};
+    m.act_t.put(&r.t);
+    m.qpos.put(q.data());
+    m.qvel.put(qd.data());
+    m.effort.put(zero.data());
+    m.ee_pose.put(ee);
+    m.ft_wrench.put(ft);
+    m.action.put(act);
+    for (Column* c : {&m.act_t, &m.qpos, &m.qvel, &m.effort, &m.ee_pose, &m.ft_wrench, &m.action})
+      full(*c);
+    ++act_rows_;
+  }
+  if (std::chrono::steady_clock::now() - last_flush_ >= flush_interval_) flush();
+}
+
+void EpisodeRecorder::flush() noexcept {
+  Impl& m = *impl_;
+  for (Column* c :
+       {&m.t,    &m.tick, &m.stylus, &m.stylus_q, &m.p_h,       &m.p_d,     &m.p_c,    &m.p_ee,
+        &m.f_e,  &m.f_ee, &m.f_h,    &m.sat,      &m.contact,   &m.engaged, &m.events, &m.act_t,
+        &m.qpos, &m.qvel, &m.effort, &m.ee_pose,  &m.ft_wrench, &m.action}) {
+    if (c->dset && !c->write()) error_ = "cannot append rows";
+  }
+  if (H5Fflush(m.file.get(), H5F_SCOPE_LOCAL) < 0) error_ = "cannot flush the file";
+  ++flushes_;
+  last_flush_ = std::chrono::steady_clock::now();
+}
+
+void EpisodeRecorder::finish(const std::string& outcome) {
+  if (!impl_->file) return;
+  flush();
+  if (error_ == nullptr) {
+    try {
+      const hid_t root = impl_->file.get();
+      set_string_attr(root, "outcome", outcome);
+      set_number_attr(root, "ticks", H5T_STD_I64LE, H5T_NATIVE_INT64,
+                      static_cast<std::int64_t>(raw_rows_));
+      set_bool_attr(root, "complete", true);
+    } catch (const std::exception& e) {
+      error_ = "cannot write the final attributes";
+    }
+  }
+  impl_ = std::make_unique<Impl>();  // closes every handle, then the file
+  if (error_ != nullptr) throw std::runtime_error(path_ + ": " + error_ + " (disk full?)");
+}
+
+}  // namespace teleop::recording
