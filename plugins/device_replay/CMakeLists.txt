@@ -1,6 +1,6 @@
 add_library(teleop_replay STATIC src/replay_device.cpp)
 target_include_directories(teleop_replay PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(teleop_replay PUBLIC teleop_core)
+target_link_libraries(teleop_replay PUBLIC teleop_core PRIVATE teleop_h5)
 
 teleop_add_plugin(device_replay
   LIBRARY teleop_replay

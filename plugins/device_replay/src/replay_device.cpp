@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "teleop/recording/h5.h"
+
 namespace teleop::replay {
 
 namespace {
@@ -31,9 +33,10 @@ class ReplayDevice final : public Device {
       out.engaged = false;
       return;
     }
-    out.stylus = rows_[next_ - 1].pose;
-    out.valid = true;
-    out.engaged = t >= engage_at_;
+    const StylusRow& row = rows_[next_ - 1];
+    out.stylus = row.pose;
+    out.valid = row.valid;
+    out.engaged = row.engaged >= 0 ? row.engaged != 0 : t >= engage_at_;
   }
   void write(const Vec3&) noexcept override {}  // a recording cannot feel the force
 
@@ -99,23 +102,90 @@ std::vector<StylusRow> read_stylus_csv(const std::string& path) {
   return parse_stylus_csv(ss.str(), path);
 }
 
+std::vector<StylusRow> read_stylus_h5(const std::string& path) {
+  constexpr std::uint32_t kInvalidSampleBit = 1u << 19;  // SessionEvent kEventInvalidSample
+  h5::Id f = h5::open_read(path);
+  const h5::Table t = h5::read_table(f.get(), path, "/raw/t", 1);
+  const h5::Table p = h5::read_table(f.get(), path, "/raw/stylus", 3);
+  auto optional = [&](const char* name, size_t cols) {
+    h5::Table tab;
+    if (h5::has_dataset(f.get(), name)) tab = h5::read_table(f.get(), path, name, cols);
+    if (tab.rows != 0 && tab.rows != t.rows) {
+      throw ConfigError(path + ": dataset '" + name + "' has " + std::to_string(tab.rows) +
+                        " rows, '/raw/t' has " + std::to_string(t.rows));
+    }
+    return tab;
+  };
+  const h5::Table q = optional("/raw/stylus_q", 4);
+  const h5::Table engaged = optional("/raw/engaged", 1);
+  const h5::Table events = optional("/raw/events", 1);
+  if (p.rows != t.rows) {
+    throw ConfigError(path + ": dataset '/raw/stylus' has " + std::to_string(p.rows) +
+                      " rows, '/raw/t' has " + std::to_string(t.rows));
+  }
+  if (t.rows == 0) throw ConfigError(path + ": dataset '/raw/t' is empty (no samples)");
+  std::vector<StylusRow> rows(t.rows);
+  for (size_t i = 0; i < t.rows; ++i) {
+    auto fail = [&](const std::string& name, const std::string& msg) {
+      throw ConfigError(path + ": dataset '" + name + "' row " + std::to_string(i) + ": " + msg);
+    };
+    StylusRow& r = rows[i];
+    r.t = t.at(i);
+    if (!std::isfinite(r.t)) fail("/raw/t", "not a finite number");
+    if (i > 0 && !(r.t > rows[i - 1].t)) fail("/raw/t", "times must increase strictly");
+    r.pose.p = Vec3(p.at(i, 0), p.at(i, 1), p.at(i, 2));
+    if (!r.pose.p.allFinite()) fail("/raw/stylus", "not finite");
+    if (q.rows != 0) {
+      // Kept bit for bit when already unit (a replay must reproduce the recorded run exactly).
+      r.pose.q = Quat(q.at(i, 3), q.at(i, 0), q.at(i, 1), q.at(i, 2));
+      const double n = r.pose.q.norm();
+      if (!std::isfinite(n) || std::abs(n - 1.0) > 1e-3) {
+        fail("/raw/stylus_q", "quaternion (qx, qy, qz, qw) is not unit length");
+      }
+      if (std::abs(n - 1.0) > 1e-12) r.pose.q.normalize();
+    }
+    if (engaged.rows != 0) r.engaged = engaged.at(i) != 0.0 ? 1 : 0;
+    if (events.rows != 0) {
+      r.valid = (static_cast<std::uint32_t>(events.at(i)) & kInvalidSampleBit) == 0;
+    }
+  }
+  return rows;
+}
+
+namespace {
+bool is_episode(const std::string& file) {
+  auto ends = [&](const std::string& s) {
+    return file.size() >= s.size() && file.compare(file.size() - s.size(), s.size(), s) == 0;
+  };
+  return ends(".h5") || ends(".hdf5");
+}
+}  // namespace
+
 BlockInfo block_info() {
   BlockInfo info;
   info.id = "replay";
   info.kind = BlockKind::kDevice;
   info.version = "1.0.0";
-  info.description = "Plays back a recorded stylus stream (CSV t,x,y,z,qx,qy,qz,qw), sample-and-hold";
+  info.description =
+      "Plays back a recorded stylus stream (CSV t,x,y,z,qx,qy,qz,qw, or the /raw/ stylus of an "
+      "HDF5 episode), sample-and-hold";
   info.params = {
-      path_param("file", "", "stylus CSV recording; relative paths resolve against the scenario"),
-      scalar_param("engage_at", "s", 0.0, 0.0, 86400.0, "time from which teleoperation is engaged"),
+      path_param("file", "",
+                 "stylus CSV recording or HDF5 episode (.h5); relative paths resolve against the "
+                 "scenario"),
+      scalar_param("engage_at", "s", 0.0, 0.0, 86400.0,
+                   "time from which teleoperation is engaged (an episode with /raw/engaged replays "
+                   "its recorded clutch instead)"),
   };
   return info;
 }
 
 std::unique_ptr<Device> make_device(const ParamValues& values, const BlockContext& ctx) {
   const std::string& file = values.text("file");
-  if (file.empty()) throw ConfigError("device.file: a stylus CSV file is required");
-  return std::make_unique<ReplayDevice>(read_stylus_csv(file), values.scalar("engage_at"), ctx.rate_hz);
+  if (file.empty()) throw ConfigError("device.file: a stylus CSV file or HDF5 episode is required");
+  return std::make_unique<ReplayDevice>(
+      is_episode(file) ? read_stylus_h5(file) : read_stylus_csv(file), values.scalar("engage_at"),
+      ctx.rate_hz);
 }
 
 }  // namespace teleop::replay
