@@ -15,6 +15,8 @@
 #include "teleop/engine/session.h"
 #include "teleop/host/plugin_host.h"
 #include "teleop/host/scenario_paths.h"
+#include "teleop/recording/csv_export.h"
+#include "teleop/recording/episode_recorder.h"
 
 namespace teleop::app {
 
@@ -38,7 +40,74 @@ QString materialize_default(const QString& dir, const QString& name) {
   return QDir(dir).filePath(name + ".yaml");
 }
 
+double record_rate(const HeadlessOptions& opt) {
+  if (opt.record_rate.isEmpty()) return recording::kDefaultRecordRateHz;
+  bool ok = false;
+  const double hz = opt.record_rate.toDouble(&ok);
+  if (!ok || !(hz > 0)) {
+    throw std::invalid_argument("--record-rate '" + opt.record_rate.toStdString() +
+                                "': expected a positive number (Hz)");
+  }
+  return hz;
+}
+
+// The simulated remotes shipped with the console (the episode's `sim` attribute).
+bool simulated_remote(const std::string& id) { return id == "ideal_point" || id == "simbody_arm"; }
+
+recording::EpisodeInfo episode_info(const Scenario& sc, const BlockRegistry& registry,
+                                    const HeadlessOptions& opt, const std::string& open_loop) {
+  recording::EpisodeInfo info;
+  info.scenario_name = sc.name;
+  info.scenario_yaml = to_yaml(sc);
+  info.seed = sc.seed;
+  info.rate_hz = sc.rate_hz;
+  info.record_rate_hz = record_rate(opt);
+  recording::decimation(info.rate_hz, info.record_rate_hz);  // throws a user message
+  info.console_version = TELEOP_VERSION;
+  info.sim = simulated_remote(sc.remote.plugin);
+  const std::pair<BlockKind, const PluginSection*> sections[] = {
+      {BlockKind::kDevice, &sc.device},
+      {BlockKind::kController, &sc.controller},
+      {BlockKind::kFeedback, &sc.feedback},
+      {BlockKind::kRemote, &sc.remote}};
+  for (const auto& [kind, sec] : sections) {
+    const BlockRegistry::Entry* e = registry.find(kind, sec->plugin);
+    info.plugins.emplace_back(to_string(kind), sec->plugin + " " + (e ? e->info.version : "?"));
+  }
+  if (!open_loop.empty()) info.attributes.emplace_back("operator_side", open_loop);
+  return info;
+}
+
+// --replay-device: the scenario's device becomes device_replay on the episode. Returns the
+// open-loop note for metrics.json, events.jsonl and the episode.
+std::string replace_device(Scenario& sc, const BlockRegistry& registry, const QString& episode) {
+  const BlockRegistry::Entry* e = registry.find(BlockKind::kDevice, "replay");
+  if (e == nullptr) {
+    throw std::runtime_error(
+        "--replay-device: the replay device plugin (device_replay) is not available");
+  }
+  const std::string file = QFileInfo(episode).absoluteFilePath().toStdString();
+  const std::string was = sc.device.plugin;
+  sc.device.plugin = "replay";
+  sc.device.values = ParamValues::defaults(e->info.params);
+  sc.device.values.set_text("file", file, ParamType::kPath);
+  return "open loop: the device (" + was + ") is replaced by device_replay of " + file +
+         "; the recorded operator input does not react to this run's feedback";
+}
+
 }  // namespace
+
+int export_episode_csv(const QString& episode, const QString& csv, bool quiet) {
+  try {
+    if (csv.isEmpty()) throw std::runtime_error("--export-csv needs --out FILE.csv");
+    const long long rows = h5::export_csv(episode.toStdString(), csv.toStdString());
+    if (!quiet) std::printf("exported   %lld rows to %s\n", rows, qPrintable(csv));
+    return 0;
+  } catch (const std::exception& e) {
+    print_err(QStringLiteral("error: ") + QString::fromStdString(e.what()));
+  }
+  return 2;
+}
 
 void load_plugins(host::PluginHost& host, BlockRegistry& registry, const QStringList& dirs,
                   bool report) {
@@ -149,15 +218,36 @@ int run_headless(const HeadlessOptions& opt) {
       if (out_dir.isEmpty()) out_dir = QStringLiteral("results/") + name;
       scenario_path = materialize_default(QDir(out_dir).filePath(QStringLiteral("inputs")), name);
     }
-    const Scenario scenario = load_scenario(scenario_path.toStdString(), sets, registry);
+    Scenario scenario = load_scenario(scenario_path.toStdString(), sets, registry);
     if (out_dir.isEmpty()) {
       out_dir = QStringLiteral("results/") + QFileInfo(scenario_path).completeBaseName();
     }
+    std::string open_loop;
+    if (!opt.replay_device.isEmpty())
+      open_loop = replace_device(scenario, registry, opt.replay_device);
     Session session(scenario, registry, host::resource_dir().toStdString());
     RunWriter writer(out_dir.toStdString(), scenario);
+    if (!open_loop.empty()) {
+      writer.annotate("operator_side", open_loop);
+      if (!opt.quiet) std::printf("operator   %s\n", open_loop.c_str());
+    }
+    std::unique_ptr<recording::EpisodeRecorder> recorder;
+    if (!opt.record.isEmpty()) {
+      recorder = std::make_unique<recording::EpisodeRecorder>(
+          opt.record.toStdString(), episode_info(scenario, registry, opt, open_loop));
+      writer.attach(recorder.get());
+    }
 
     install_interrupt_handler();
     const double wall = run_session(session, writer, /*async=*/true);
+    if (recorder) {
+      recorder->finish(to_string(session.outcome()));
+      if (!opt.quiet) {
+        std::printf("episode    %s (%lld ticks, %lld rows at %g Hz, %lld flushes)\n",
+                    qPrintable(QFileInfo(opt.record).absoluteFilePath()), recorder->raw_rows(),
+                    recorder->act_rows(), record_rate(opt), recorder->flushes());
+      }
+    }
 
     const MetricsSummary m = session.metrics().summary();
     if (!opt.quiet) {

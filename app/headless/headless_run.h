@@ -21,7 +21,14 @@ struct HeadlessOptions {
   QStringList sets;          ///< "key.path=value" overrides, in order
   QStringList plugin_dirs;   ///< extra plugin folders (--plugin-path)
   bool quiet = false;
+  QString record;         ///< --record: HDF5 episode to write (empty: none)
+  QString record_rate;    ///< --record-rate (Hz) of the ACT datasets; empty: 50
+  QString replay_device;  ///< --replay-device: episode whose stylus replaces the device
 };
+
+/// `--export-csv EPISODE --out CSV`: writes the episode's /raw/ streams as CSV. Returns 0, or 2
+/// with the error (naming the file and dataset) on stderr.
+int export_episode_csv(const QString& episode, const QString& csv, bool quiet);
 
 /// Runs the scenario. Returns the process exit code: 0 success, 1 the task failed (safety stop,
 /// broken chalk, interrupted), 2 bad input (the error is printed on stderr).

@@ -28,7 +28,8 @@ int run_gui(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string_view a = argv[i];
     if (a == "--headless" || a.starts_with("--list-") || a == "--help" || a == "-h" ||
-        a == "--batch" || a == "--merge" || a == "--help-all" || a == "--version" || a == "-v") {
+        a == "--batch" || a == "--merge" || a == "--help-all" || a == "--version" || a == "-v" ||
+        a == "--export-csv") {
       return -1;
     }
   }
@@ -117,8 +118,28 @@ int main(int argc, char** argv) {
   const QCommandLineOption merge(
       QStringLiteral("merge"),
       QStringLiteral("Merge the batch folders given as arguments into --out."));
-  cli.addOptions({headless, scenario, out, seed, duration, set, plugin_path, list, params, quiet,
-                  batch, scenarios, trials, jobs, shard, merge});
+  const QCommandLineOption record(
+      QStringLiteral("record"),
+      QStringLiteral(
+          "Record the run as an HDF5 episode (ALOHA/ACT layout + /raw/; docs/recording.md)."),
+      QStringLiteral("FILE.h5"));
+  const QCommandLineOption record_rate(
+      QStringLiteral("record-rate"),
+      QStringLiteral("Rate of the episode's ACT datasets; divides the control rate (default 50)."),
+      QStringLiteral("HZ"));
+  const QCommandLineOption replay_device(
+      QStringLiteral("replay-device"),
+      QStringLiteral("Counterfactual re-run: replace the scenario's device by device_replay of an "
+                     "episode's recorded stylus (open loop on the operator side)."),
+      QStringLiteral("EP.h5"));
+  const QCommandLineOption export_csv(
+      QStringLiteral("export-csv"),
+      QStringLiteral("Write the episode's /raw/ streams to --out as CSV (one column per signal) "
+                     "and exit."),
+      QStringLiteral("EP.h5"));
+  cli.addOptions({headless, scenario, out,    seed,        duration,      set,       plugin_path,
+                  list,     params,   quiet,  batch,       scenarios,     trials,    jobs,
+                  shard,    merge,    record, record_rate, replay_device, export_csv});
   if (!cli.parse(QCoreApplication::arguments())) {
     std::fprintf(stderr, "teleop-console: error: %s\n(see --help)\n", qPrintable(cli.errorText()));
     return 2;
@@ -148,6 +169,19 @@ int main(int argc, char** argv) {
   if (!cli.positionalArguments().isEmpty()) {
     std::fprintf(stderr, "teleop-console: error: unexpected argument '%s' (see --help)\n",
                  qPrintable(cli.positionalArguments().first()));
+    return 2;
+  }
+  if (cli.isSet(export_csv)) {
+    return teleop::app::export_episode_csv(cli.value(export_csv), cli.value(out), cli.isSet(quiet));
+  }
+  if (cli.isSet(record_rate) && !cli.isSet(record)) {
+    std::fprintf(stderr, "teleop-console: error: --record-rate needs --record (see --help)\n");
+    return 2;
+  }
+  if (cli.isSet(batch) && (cli.isSet(record) || cli.isSet(replay_device))) {
+    std::fprintf(
+        stderr,
+        "teleop-console: error: --record and --replay-device take a single run, not --batch\n");
     return 2;
   }
   if (cli.isSet(list)) return teleop::app::list_plugins(cli.values(plugin_path));
@@ -183,6 +217,9 @@ int main(int argc, char** argv) {
       teleop::app::run_overrides(optional_value(seed), optional_value(duration), cli.values(set));
   opt.plugin_dirs = cli.values(plugin_path);
   opt.quiet = cli.isSet(quiet);
+  opt.record = cli.value(record);
+  opt.record_rate = cli.value(record_rate);
+  opt.replay_device = cli.value(replay_device);
 
   return teleop::app::run_headless(opt);
 }
