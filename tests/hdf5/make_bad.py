@@ -1,0 +1,22 @@
+#!/usr/bin/python3
+"""make_bad.py GOOD.h5 DIR: writes the bad episodes of the tests into DIR: not_hdf5.h5 (text),
+truncated.h5 (the first 64 KiB of GOOD) and missing.h5 (GOOD without /raw/stylus)."""
+import os
+import sys
+
+import h5py
+
+good, out = sys.argv[1], sys.argv[2]
+os.makedirs(out, exist_ok=True)
+with open(os.path.join(out, "not_hdf5.h5"), "w") as fh:
+    fh.write("t,x,y,z\n0,0,0,0\n")
+with open(good, "rb") as src, open(os.path.join(out, "truncated.h5"), "wb") as dst:
+    dst.write(src.read(65536))
+with h5py.File(good, "r") as src, h5py.File(os.path.join(out, "missing.h5"), "w") as dst:
+    for k, v in src.attrs.items():
+        dst.attrs[k] = v
+    g = dst.create_group("raw")
+    for name in src["raw"]:
+        if name != "stylus":
+            g.create_dataset(name, data=src["raw"][name][...])
+print("make_bad: wrote not_hdf5.h5, truncated.h5, missing.h5 in " + out)
