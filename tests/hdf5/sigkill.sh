@@ -7,7 +7,12 @@ rm -rf "$out" && mkdir -p "$out"
 "$exe" --headless --quiet --scenario "$scenario" --duration 80000 --out "$out/run" \
   --record "$out/killed.h5" &
 pid=$!
-sleep 2.2
+# Wait until the run is recording (plugin loading may be slow on a loaded machine), then ~2 s.
+for _ in $(seq 100); do
+  [ "$(stat -c %s "$out/killed.h5" 2>/dev/null || echo 0)" -gt 100000 ] && break
+  sleep 0.1
+done
+sleep 2
 kill -9 "$pid"
 wait "$pid" 2>/dev/null
 echo "sigkill: killed pid $pid; file $(stat -c %s "$out/killed.h5") bytes"

@@ -327,6 +327,10 @@ void EpisodeRecorder::add(const TickRecord& r) noexcept {
       full(*c);
     ++act_rows_;
   }
+  if (act_rows_ == 1 && raw_rows_ == 1) {
+    flush();  // the first tick: every dataset now exists on disk
+    return;
+  }
   if (std::chrono::steady_clock::now() - last_flush_ >= flush_interval_) flush();
 }
 
