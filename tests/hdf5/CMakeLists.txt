@@ -96,7 +96,9 @@ h5_cli(bad_truncated 2 "truncated.h5: cannot open the episode: truncated or corr
        ${run} --out ${out}/bad3 --replay-device ${out}/bad/truncated.h5)
 h5_cli(bad_missing_dataset 2 "missing.h5: dataset '/raw/stylus' is missing"
        ${run} --out ${out}/bad4 --replay-device ${out}/bad/missing.h5)
+h5_cli(bad_shape 2 "badshape.h5: dataset '/raw/stylus': expected shape \\(N, 3\\), got \\(6000, 2\\)"
+       ${run} --out ${out}/bad5 --replay-device ${out}/bad/badshape.h5)
 h5_cli(bad_export_truncated 2 "truncated.h5: cannot open the episode: truncated or corrupt"
        ${exe} --export-csv ${out}/bad/truncated.h5 --out ${out}/bad/y.csv)
-set_tests_properties(hdf5.bad_truncated hdf5.bad_missing_dataset hdf5.bad_export_truncated
+set_tests_properties(hdf5.bad_truncated hdf5.bad_missing_dataset hdf5.bad_export_truncated hdf5.bad_shape
                      hdf5.bad_not_hdf5 hdf5.bad_export_not_hdf5 PROPERTIES FIXTURES_REQUIRED hdf5_bad)

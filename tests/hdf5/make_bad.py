@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """make_bad.py GOOD.h5 DIR: writes the bad episodes of the tests into DIR: not_hdf5.h5 (text),
-truncated.h5 (the first 64 KiB of GOOD) and missing.h5 (GOOD without /raw/stylus)."""
+truncated.h5 (the first 64 KiB of GOOD), missing.h5 (GOOD without /raw/stylus) and badshape.h5
+(/raw/stylus with 2 columns)."""
 import os
 import sys
 
@@ -19,4 +20,8 @@ with h5py.File(good, "r") as src, h5py.File(os.path.join(out, "missing.h5"), "w"
     for name in src["raw"]:
         if name != "stylus":
             g.create_dataset(name, data=src["raw"][name][...])
-print("make_bad: wrote not_hdf5.h5, truncated.h5, missing.h5 in " + out)
+with h5py.File(good, "r") as src, h5py.File(os.path.join(out, "badshape.h5"), "w") as dst:
+    g = dst.create_group("raw")
+    g.create_dataset("t", data=src["raw/t"][...])
+    g.create_dataset("stylus", data=src["raw/stylus"][:, :2])
+print("make_bad: wrote not_hdf5.h5, truncated.h5, missing.h5, badshape.h5 in " + out)

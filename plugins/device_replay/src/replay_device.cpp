@@ -165,7 +165,7 @@ BlockInfo block_info() {
   BlockInfo info;
   info.id = "replay";
   info.kind = BlockKind::kDevice;
-  info.version = "1.0.0";
+  info.version = "1.1.0";
   info.description =
       "Plays back a recorded stylus stream (CSV t,x,y,z,qx,qy,qz,qw, or the /raw/ stylus of an "
       "HDF5 episode), sample-and-hold";
