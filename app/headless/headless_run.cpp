@@ -1,5 +1,7 @@
 #include "headless_run.h"
 
+#include <malloc.h>
+
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
@@ -233,6 +235,11 @@ int run_headless(const HeadlessOptions& opt) {
     }
     std::unique_ptr<recording::EpisodeRecorder> recorder;
     if (!opt.record.isEmpty()) {
+      // zlib allocates ~270 kB of deflate state per compressed chunk; with glibc's defaults the
+      // heap top is trimmed after each free (thousands of brk calls: 0.5 s of system time per
+      // 30 s of Simbody run). Keep up to 64 MiB of freed heap and serve blocks < 4 MiB from it.
+      mallopt(M_TRIM_THRESHOLD, 64 << 20);
+      mallopt(M_MMAP_THRESHOLD, 4 << 20);
       recorder = std::make_unique<recording::EpisodeRecorder>(
           opt.record.toStdString(), episode_info(scenario, registry, opt, open_loop));
       writer.attach(recorder.get());

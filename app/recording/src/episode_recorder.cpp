@@ -118,7 +118,10 @@ struct EpisodeRecorder::Impl {
     h5::Id space(H5Screate_simple(c.rank, dims, maxdims));
     h5::Id dcpl(H5Pcreate(H5P_DATASET_CREATE));
     H5Pset_chunk(dcpl.get(), c.rank, chunk);
-    if (deflate) H5Pset_deflate(dcpl.get(), kDeflateLevel);
+    if (deflate) {
+      H5Pset_shuffle(dcpl.get());  // byte shuffle: smaller and faster to deflate for doubles
+      H5Pset_deflate(dcpl.get(), kDeflateLevel);
+    }
     c.dset = h5::Id(
         H5Dcreate2(group, name, file_type, space.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
     if (!c.dset) throw std::runtime_error(std::string("cannot create the dataset '") + name + "'");
