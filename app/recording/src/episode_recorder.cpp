@@ -129,17 +129,7 @@ struct EpisodeRecorder::Impl {
     return c;
   }
 
-  std::vector<Column*> columns() {
-    std::vector<Column*> v = {&t,   &tick, &stylus, &stylus_q, &p_h,     &p_d,     &p_c,   &p_ee,
-                              &f_e, &f_ee, &f_h,    &sat,      &contact, &engaged, &events};
-    if (act_ready) {
-      for (Column* c : {&act_t, &qpos, &qvel, &effort, &ee_pose, &ft_wrench, &action})
-        v.push_back(c);
-    }
-    return v;
-  }
-
-  void make_act(const TickRecord& r, double rate) {
+  void make_act(const TickRecord& r) {
     qpos_is_joints = r.joint_count > 0;
     dof = qpos_is_joints ? r.joint_count : 3;
     const hid_t d = H5T_IEEE_F64LE, m = H5T_NATIVE_DOUBLE;
@@ -172,7 +162,6 @@ struct EpisodeRecorder::Impl {
                   {{"units", "m, unit quaternion"},
                    {"frame", "robot base R_b"},
                    {"columns", "x, y, z, qx, qy, qz, qw (commanded compliant pose p_c, q_c)"}});
-    (void)rate;
     act_ready = true;
   }
 };
@@ -301,7 +290,7 @@ void EpisodeRecorder::add(const TickRecord& r) noexcept {
   if (r.tick % decimation_ == 0) {
     if (!m.act_ready) {
       try {
-        m.make_act(r, record_rate_hz_);
+        m.make_act(r);
       } catch (...) {
         error_ = "cannot create the ACT datasets";
         return;
@@ -360,7 +349,7 @@ void EpisodeRecorder::finish(const std::string& outcome) {
       set_number_attr(root, "ticks", H5T_STD_I64LE, H5T_NATIVE_INT64,
                       static_cast<std::int64_t>(raw_rows_));
       set_bool_attr(root, "complete", true);
-    } catch (const std::exception& e) {
+    } catch (const std::exception&) {
       error_ = "cannot write the final attributes";
     }
   }
