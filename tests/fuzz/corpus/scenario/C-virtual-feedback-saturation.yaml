@@ -1,0 +1,55 @@
+# Scenario C: virtualized feedback + reference saturation. The paper's blackboard experiment: the simulated operator writes "ACG" on the
+# Touch-class device model; the UR5e-class Simbody arm writes with chalk on the blackboard.
+# A, B and C share every value except the feedback plugin and saturation.enabled; each value and
+# its reason is in docs/experiment.md.
+name: "Scenario C: virtualized feedback + reference saturation"
+description: "Paper scenario C (the paper's proposal): virtualized feedback and per-axis reference saturation at f_th = 12 N."
+duration: 30.0
+rate_hz: 1000
+seed: 1
+
+device:
+  plugin: simulated_operator
+  mode: device
+  text: ACG
+  start: [-0.045, -0.015, 0.025]     # stylus 25 mm towards the operator: room to press into z
+
+# Device frame: x right, y up, z out of the board toward the operator. The board faces the robot
+# along -x of its base, so device x -> -y_b, device y -> +z_b, device z -> -x_b (columns below).
+mapping:
+  rotation: [[0, 0, -1], [-1, 0, 0], [0, 1, 0]]
+
+filter:
+  window: 50                         # 50 ms moving average (tremor 8-12 Hz)
+
+controller:
+  plugin: admittance
+  # Per end-effector axis; EE z is the board normal. Stiff in the board plane (the chalk follows
+  # the letters despite friction), compliant along the normal; critically damped.
+  mass: [2.0, 2.0, 2.0]              # M_d
+  damping: [200.0, 200.0, 141.0]     # K_D = 2 sqrt(K_P M_d)
+  stiffness: [5000.0, 5000.0, 2500.0]  # K_P
+  tool: { mass: 0.3, com: [0, 0, -0.07] }
+  saturation: { enabled: true, threshold: [12, 12, 12], env_stiffness: [2.0e4, 2.0e4, 2.0e4] }
+
+feedback:
+  plugin: virtual_spring_damper
+  stiffness: [25, 25, 25]            # K_h (docs/experiment.md)
+  damping: [2, 2, 2]                 # D_h
+  device_force_limit: 3.3
+
+remote:
+  plugin: simbody_arm
+  # The chalk starts 5 mm in front of the board (the arm's start pose puts the tip at x = 0.567).
+  board: { point: [0.572, -0.1333, 0.45], normal: [-1, 0, 0], stiffness: 2.0e4, damping: 30, friction: 0.35 }
+  tool: { mass: 0.3, com: [0, 0, -0.07], length: 0.15 }
+  sensor: { noise_std: 0.05, rate_hz: 1000 }
+  chalk_break_force: 120             # a chalk stick under bending at the holder
+
+safety:
+  force_limit: 150                   # protective stop (paper: the robot stops, the chalk breaks)
+
+metrics:
+  human_mean_N: -7.25
+  human_peak_N: -12.16
+  axis: z

@@ -1,0 +1,2 @@
+base: &b {force_limit: 20}
+safety: *b

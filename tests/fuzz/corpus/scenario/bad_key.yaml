@@ -1,0 +1,4 @@
+name: "typo"
+controller:
+  plugin: admittance
+  stifness: [500, 500, 500]

@@ -1,0 +1,3 @@
+rate_hz: 50
+filter:
+  window: 0

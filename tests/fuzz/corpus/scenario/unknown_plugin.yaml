@@ -1,0 +1,2 @@
+remote:
+  plugin: ideal_pont

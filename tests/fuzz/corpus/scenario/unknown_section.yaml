@@ -1,0 +1,2 @@
+devce:
+  plugin: replay

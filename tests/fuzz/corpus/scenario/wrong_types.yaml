@@ -1,0 +1,2 @@
+duration: fast
+rate_hz: 1.5
