@@ -16,6 +16,28 @@ cli_test(bad_csv_exit_2 2 "bad_stylus.csv:3: column 'z': expected a finite numbe
          ${exe} --headless --scenario ${data}/bad_csv.yaml --out ${out}/bad_csv)
 cli_test(missing_scenario_exit_2 2 "nope.yaml: cannot open"
          ${exe} --headless --scenario ${data}/nope.yaml --out ${out}/nope)
+# Bad input (docs/reliability.md): exit 2, a message naming the file, line and key, no results.
+function(cli_bad name regex)
+  add_test(NAME cli.bad_${name}_exit_2
+    COMMAND ${CMAKE_COMMAND} "-DCMD=${exe};--headless;--scenario;${data}/${name}.yaml;--out;${out}/bad_${name}"
+            -DEXPECT_EXIT=2 "-DEXPECT_REGEX=${regex}" -DEXPECT_NO_PATH=${out}/bad_${name}/log.csv
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+endfunction()
+cli_bad(syntax_error "syntax_error.yaml:[45]:[0-9]+: YAML syntax error")
+cli_bad(wrong_type "wrong_type.yaml:5:9: key 'controller.mass': expected a list of 3 numbers")
+cli_bad(out_of_range "out_of_range.yaml:4:11: key 'filter.window': value 100000 is outside the range")
+cli_bad(unknown_section "unknown_section.yaml:3:1: key 'feedbak': unknown section; did you mean 'feedback'")
+cli_bad(unknown_plugin
+        "unknown_plugin.yaml:4:11: key 'remote.plugin': .*did you mean 'ideal_point'.*available: ")
+cli_bad(missing_csv "missing_csv.yaml: key 'device': .*no_such_stylus.csv: cannot open the stylus file")
+cli_bad(nonincreasing_csv "nonincreasing_stylus.csv:3: column 't': times must increase strictly")
+# A plugin whose metadata was rejected (API version 99) is not available to scenarios.
+add_test(NAME cli.bad_rejected_plugin_exit_2
+  COMMAND ${CMAKE_COMMAND}
+          "-DCMD=${exe};--headless;--plugin-path;${TELEOP_FIXTURE_PLUGIN_DIR};--scenario;${data}/rejected_plugin.yaml;--out;${out}/bad_rejected_plugin"
+          -DEXPECT_EXIT=2 -DEXPECT_NO_PATH=${out}/bad_rejected_plugin/log.csv
+          "-DEXPECT_REGEX=API version mismatch;rejected_plugin.yaml:4:11: key 'controller.plugin': unknown .*fixture_future"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
 cli_test(bad_set_exit_2 2 "--set filter.window: value 0 is outside the range"
          ${exe} --headless --set filter.window=0 --out ${out}/bad_set)
 cli_test(unknown_option_exit_2 2 "Unknown option"

@@ -1,0 +1,3 @@
+name: "csv times"
+duration: 1
+device: { plugin: replay, file: nonincreasing_stylus.csv }

@@ -1,0 +1,4 @@
+name: "out of range"
+duration: 1
+filter:
+  window: 100000

@@ -1,0 +1,4 @@
+name: "broken plugin"
+duration: 1
+controller:
+  plugin: fixture_future

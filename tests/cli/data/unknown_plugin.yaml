@@ -1,0 +1,4 @@
+name: "unknown plugin"
+duration: 1
+remote:
+  plugin: ideal_pont

@@ -1,0 +1,4 @@
+name: "unknown section"
+duration: 1
+feedbak:
+  plugin: none

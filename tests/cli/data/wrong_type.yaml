@@ -1,0 +1,5 @@
+name: "wrong type"
+duration: 1
+controller:
+  plugin: admittance
+  mass: heavy
