@@ -119,6 +119,16 @@ TEST(ScenarioLoader, ResolvedYamlRoundTrips) {
   EXPECT_EQ(b.controller.values.vec3("mass"), Vec3(1.1, 2.2, 3.3));
 }
 
+// Found by fuzz_scenario: an empty scenario (no device.file) resolved to `file: ""`, which does
+// not load ("expected a file path"). Unset paths are left out of the resolved YAML.
+TEST(ScenarioLoader, ResolvedYamlOfAnEmptyScenarioLoadsAgain) {
+  const Scenario a = load_text("");
+  const std::string y = to_yaml(a);
+  EXPECT_EQ(y.find("file:"), std::string::npos) << y;
+  const Scenario b = load_text(y);
+  EXPECT_EQ(to_yaml(b), y);
+}
+
 TEST(ScenarioLoader, MissingFileIsAClearError) {
   try {
     load_scenario("/nonexistent/scenario.yaml", {}, test::builtin_registry());

@@ -48,6 +48,8 @@ YAML::Node section_node(const ParamValues& values, const std::string& plugin = "
   YAML::Node root(YAML::NodeType::Map);
   if (!plugin.empty()) root["plugin"] = plugin;
   for (const auto& [name, v] : values.all()) {
+    // An unset path is the same as an absent key; written out it would read back as "no path".
+    if (v.type == ParamType::kPath && v.text.empty()) continue;
     YAML::Node cur = root;
     size_t start = 0;
     for (size_t dot = name.find('.'); dot != std::string::npos; dot = name.find('.', start)) {
