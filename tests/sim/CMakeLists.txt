@@ -1,4 +1,7 @@
 # Tests of the Simbody remote scene (teleop_sim) and its Remote block.
+if(NOT TARGET teleop_remote_simbody_arm)  # TELEOP_BUILD_SIM=OFF
+  return()
+endif()
 add_executable(test_sim
   sim_test_util.cpp
   test_arm_model.cpp
