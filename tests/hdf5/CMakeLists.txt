@@ -1,6 +1,11 @@
 # HDF5 episodes (issue 8, docs/recording.md): recording, the ACT layout read back with Debian's
 # python3-h5py, crash safety under SIGKILL, replay, the counterfactual re-run, CSV export and bad
 # input. Command-line tests in the style of tests/cli (cmake -P run_cli.cmake).
+# The episode reader and the camera frames, Qt-free (tests/hdf5/episode_reader_test.cpp).
+add_executable(episode_reader_tests episode_reader_test.cpp)
+target_link_libraries(episode_reader_tests PRIVATE teleop_recording GTest::gtest_main)
+gtest_discover_tests(episode_reader_tests DISCOVERY_TIMEOUT 60)
+
 set(exe $<TARGET_FILE:teleop-console>)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
 set(here ${CMAKE_CURRENT_SOURCE_DIR})

@@ -12,6 +12,8 @@ namespace {
 
 constexpr hsize_t kChunkRows = 1000;
 constexpr unsigned kDeflateLevel = 4;
+// Camera frames: deflate level 1 (level 4 costs ~2x the CPU for a few % smaller frames).
+constexpr unsigned kImageDeflateLevel = 1;
 
 void set_string_attr(hid_t obj, const char* name, const std::string& value) {
   h5::Id type(H5Tcopy(H5T_C_S1));
@@ -89,6 +91,35 @@ struct Attr {
   std::string value;
 };
 
+// One camera: /observations/images/<name> (N x H x W x 3 uint8, one frame per chunk) and the tick
+// each frame shows, /observations/image_ticks/<name>.
+struct Camera {
+  h5::Id dset;
+  hsize_t h = 0, w = 0;
+  std::vector<std::uint8_t> last;  // the previous frame (repeated when a frame is missing)
+  long long written = 0;
+  long long repeated = 0;
+  Column ticks;
+  std::int64_t last_tick = -1;
+
+  bool write(const std::uint8_t* rgb) noexcept {
+    const hsize_t dims[4] = {static_cast<hsize_t>(written) + 1, h, w, 3};
+    if (H5Dset_extent(dset.get(), dims) < 0) return false;
+    h5::Id fspace(H5Dget_space(dset.get()));
+    const hsize_t start[4] = {static_cast<hsize_t>(written), 0, 0, 0};
+    const hsize_t count[4] = {1, h, w, 3};
+    if (H5Sselect_hyperslab(fspace.get(), H5S_SELECT_SET, start, nullptr, count, nullptr) < 0) {
+      return false;
+    }
+    h5::Id mspace(H5Screate_simple(4, count, nullptr));
+    if (H5Dwrite(dset.get(), H5T_NATIVE_UINT8, mspace.get(), fspace.get(), H5P_DEFAULT, rgb) < 0) {
+      return false;
+    }
+    ++written;
+    return true;
+  }
+};
+
 }  // namespace
 
 struct EpisodeRecorder::Impl {
@@ -104,6 +135,51 @@ struct EpisodeRecorder::Impl {
   Column act_t, qpos, qvel, effort, ee_pose, ft_wrench, action;
   std::array<double, 7> prev_q{};
   bool have_prev = false;
+  std::vector<Camera> cameras;
+
+  std::vector<Column*> columns() {
+    std::vector<Column*> v = {&t,       &tick,    &stylus,    &stylus_q, &p_h,  &p_d,
+                              &p_c,     &p_ee,    &f_e,       &f_ee,     &f_h,  &sat,
+                              &contact, &engaged, &events,    &act_t,    &qpos, &qvel,
+                              &effort,  &ee_pose, &ft_wrench, &action};
+    for (Camera& c : cameras) v.push_back(&c.ticks);
+    return v;
+  }
+
+  void make_cameras(const std::vector<CameraInfo>& infos) {
+    if (infos.empty()) return;
+    h5::Id images(H5Gcreate2(obs.get(), "images", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    h5::Id ticks(H5Gcreate2(obs.get(), "image_ticks", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    if (!images || !ticks) throw std::runtime_error("cannot create the image groups");
+    for (const CameraInfo& ci : infos) {
+      if (ci.width <= 0 || ci.height <= 0 || ci.name.empty()) {
+        throw std::runtime_error("camera '" + ci.name + "': bad name or size");
+      }
+      Camera c;
+      c.h = static_cast<hsize_t>(ci.height);
+      c.w = static_cast<hsize_t>(ci.width);
+      c.last.assign(c.h * c.w * 3, 0);
+      const hsize_t dims[4] = {0, c.h, c.w, 3}, maxdims[4] = {H5S_UNLIMITED, c.h, c.w, 3};
+      const hsize_t chunk[4] = {1, c.h, c.w, 3};
+      h5::Id space(H5Screate_simple(4, dims, maxdims));
+      h5::Id dcpl(H5Pcreate(H5P_DATASET_CREATE));
+      H5Pset_chunk(dcpl.get(), 4, chunk);
+      if (deflate) H5Pset_deflate(dcpl.get(), kImageDeflateLevel);
+      c.dset = h5::Id(H5Dcreate2(images.get(), ci.name.c_str(), H5T_STD_U8LE, space.get(),
+                                 H5P_DEFAULT, dcpl.get(), H5P_DEFAULT));
+      if (!c.dset) throw std::runtime_error("cannot create the dataset 'images/" + ci.name + "'");
+      set_string_attr(c.dset.get(), "columns", "height, width, RGB");
+      set_string_attr(c.dset.get(), "description", ci.description);
+      set_string_attr(c.dset.get(), "alignment",
+                      "frame i belongs to ACT row i (/observations/t[i]); "
+                      "/observations/image_ticks/" +
+                          ci.name + "[i] is the tick it shows (-1 for a black frame)");
+      c.ticks = make(ticks.get(), ci.name.c_str(), 1, H5T_STD_I64LE, H5T_NATIVE_INT64,
+                     {{"description", "tick shown by each frame of /observations/images/" +
+                                          ci.name + " (the previous frame's tick when repeated)"}});
+      cameras.push_back(std::move(c));
+    }
+  }
 
   Column make(hid_t group, const char* name, size_t cols, hid_t file_type, hid_t mem_type,
               std::initializer_list<Attr> attrs) {
@@ -252,6 +328,7 @@ EpisodeRecorder::EpisodeRecorder(const std::string& path, const EpisodeInfo& inf
     m.engaged = m.make(g, "engaged", 1, u8, nu8, {{"description", "teleoperation engaged"}});
     m.events = m.make(g, "events", 1, H5T_STD_U32LE, H5T_NATIVE_UINT32,
                       {{"description", "RemoteEvent and SessionEvent bits (tick_record.h)"}});
+    m.make_cameras(info.cameras);
     if (H5Fflush(root, H5F_SCOPE_LOCAL) < 0) throw std::runtime_error("cannot flush");
   } catch (const std::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
@@ -283,8 +360,9 @@ void EpisodeRecorder::add(const TickRecord& r) noexcept {
   m.engaged.put(&r.engaged);
   m.events.put(&r.events);
   for (Column* c : {&m.t, &m.tick, &m.stylus, &m.stylus_q, &m.p_h, &m.p_d, &m.p_c, &m.p_ee, &m.f_e,
-                    &m.f_ee, &m.f_h, &m.sat, &m.contact, &m.engaged, &m.events})
+                    &m.f_ee, &m.f_h, &m.sat, &m.contact, &m.engaged, &m.events}) {
     full(*c);
+  }
   ++raw_rows_;
 
   if (r.tick % decimation_ == 0) {
@@ -315,12 +393,51 @@ void EpisodeRecorder::add(const TickRecord& r) noexcept {
     m.ee_pose.put(ee);
     m.ft_wrench.put(ft);
     m.action.put(act);
-    for (Column* c : {&m.act_t, &m.qpos, &m.qvel, &m.effort, &m.ee_pose, &m.ft_wrench, &m.action})
+    for (Column* c : {&m.act_t, &m.qpos, &m.qvel, &m.effort, &m.ee_pose, &m.ft_wrench, &m.action}) {
       full(*c);
+    }
     ++act_rows_;
   }
-  if (act_rows_ == 1 && raw_rows_ == 1) {
-    flush();  // the first tick: every dataset now exists on disk
+  maybe_flush();
+}
+
+void EpisodeRecorder::add_frame(size_t camera, const std::uint8_t* rgb,
+                                std::int64_t source_tick) noexcept {
+  Impl& m = *impl_;
+  if (error_ != nullptr || camera >= m.cameras.size()) return;
+  Camera& c = m.cameras[camera];
+  if (c.written >= act_rows_) return;  // no ACT row for it (yet)
+  if (rgb != nullptr) {
+    std::memcpy(c.last.data(), rgb, c.last.size());
+    c.last_tick = source_tick;
+  } else {
+    ++c.repeated;
+  }
+  if (!c.write(c.last.data())) {
+    error_ = "cannot append a camera frame";
+    return;
+  }
+  c.ticks.put(&c.last_tick);
+  if (c.ticks.buffered == kChunkRows && !c.ticks.write()) error_ = "cannot append rows";
+  maybe_flush();
+}
+
+long long EpisodeRecorder::frames(size_t camera) const noexcept {
+  return impl_ && camera < impl_->cameras.size() ? impl_->cameras[camera].written : 0;
+}
+
+long long EpisodeRecorder::repeated_frames(size_t camera) const noexcept {
+  return impl_ && camera < impl_->cameras.size() ? impl_->cameras[camera].repeated : 0;
+}
+
+void EpisodeRecorder::maybe_flush() noexcept {
+  // With cameras, flush only once every camera has the frame of the last ACT row, so a killed
+  // run leaves images and ACT datasets of equal length.
+  for (const Camera& c : impl_->cameras) {
+    if (c.written < act_rows_) return;
+  }
+  if (flushes_ == 0 && act_rows_ >= 1) {
+    flush();  // the first ACT row: every dataset now exists on disk
     return;
   }
   if (std::chrono::steady_clock::now() - last_flush_ >= flush_interval_) flush();
@@ -328,10 +445,7 @@ void EpisodeRecorder::add(const TickRecord& r) noexcept {
 
 void EpisodeRecorder::flush() noexcept {
   Impl& m = *impl_;
-  for (Column* c :
-       {&m.t,    &m.tick, &m.stylus, &m.stylus_q, &m.p_h,       &m.p_d,     &m.p_c,    &m.p_ee,
-        &m.f_e,  &m.f_ee, &m.f_h,    &m.sat,      &m.contact,   &m.engaged, &m.events, &m.act_t,
-        &m.qpos, &m.qvel, &m.effort, &m.ee_pose,  &m.ft_wrench, &m.action}) {
+  for (Column* c : m.columns()) {
     if (c->dset && !c->write()) error_ = "cannot append rows";
   }
   if (H5Fflush(m.file.get(), H5F_SCOPE_LOCAL) < 0) error_ = "cannot flush the file";
@@ -341,10 +455,18 @@ void EpisodeRecorder::flush() noexcept {
 
 void EpisodeRecorder::finish(const std::string& outcome) {
   if (!impl_->file) return;
+  // A frame the GUI never delivered (the run stopped right after an ACT row) repeats the last.
+  for (size_t i = 0; i < impl_->cameras.size(); ++i) {
+    while (error_ == nullptr && impl_->cameras[i].written < act_rows_) add_frame(i, nullptr, -1);
+  }
   flush();
   if (error_ == nullptr) {
     try {
       const hid_t root = impl_->file.get();
+      for (Camera& c : impl_->cameras) {
+        set_number_attr(c.dset.get(), "repeated_frames", H5T_STD_I64LE, H5T_NATIVE_INT64,
+                        static_cast<std::int64_t>(c.repeated));
+      }
       set_string_attr(root, "outcome", outcome);
       set_number_attr(root, "ticks", H5T_STD_I64LE, H5T_NATIVE_INT64,
                       static_cast<std::int64_t>(raw_rows_));
@@ -353,7 +475,14 @@ void EpisodeRecorder::finish(const std::string& outcome) {
       error_ = "cannot write the final attributes";
     }
   }
+  std::vector<Camera> counts;  // keep the frame counters readable after closing
+  for (const Camera& c : impl_->cameras) {
+    counts.emplace_back();
+    counts.back().written = c.written;
+    counts.back().repeated = c.repeated;
+  }
   impl_ = std::make_unique<Impl>();  // closes every handle, then the file
+  impl_->cameras = std::move(counts);
   if (error_ != nullptr) throw std::runtime_error(path_ + ": " + error_ + " (disk full?)");
 }
 

@@ -20,6 +20,14 @@ namespace teleop::recording {
 /// Default decimated rate of the ACT datasets (Hz).
 inline constexpr double kDefaultRecordRateHz = 50.0;
 
+/// One camera of `/observations/images/<name>`: frames of height x width x 3 (RGB, uint8).
+struct CameraInfo {
+  std::string name;  ///< dataset name, e.g. "view"
+  int width = 320;
+  int height = 240;
+  std::string description;  ///< the `description` attribute (where the frames come from)
+};
+
 /// What the recorder writes as root attributes.
 struct EpisodeInfo {
   std::string scenario_name;
@@ -34,6 +42,8 @@ struct EpisodeInfo {
   /// Extra string attributes (e.g. "operator_side": "open loop replay of ep.h5").
   std::vector<std::pair<std::string, std::string>> attributes;
   double flush_interval_s = 1.0;  ///< wall time between H5Fflush calls
+  /// Cameras: one frame per ACT row each, given with add_frame() after the row's tick.
+  std::vector<CameraInfo> cameras;
 };
 
 /// Ticks between two ACT rows: rate_hz / record_rate_hz. Throws std::invalid_argument with a
@@ -53,6 +63,12 @@ class EpisodeRecorder final : public TickSink {
   /// Appends one tick (writer thread); creates the ACT datasets on the first tick (when the
   /// joint count is known). Never throws: an HDF5 failure is remembered and reported by finish().
   void add(const TickRecord& r) noexcept override;
+  /// Appends the frame of the latest ACT row for camera `camera` (index into
+  /// EpisodeInfo::cameras): `rgb` holds height x width x 3 bytes, or is nullptr to repeat the
+  /// previous frame (black before the first) when the GUI could not render this row (counted in
+  /// the dataset's `repeated_frames` attribute). `source_tick` is the tick the frame shows.
+  /// Frames beyond the ACT row count are ignored. Never throws (errors as for add()).
+  void add_frame(size_t camera, const std::uint8_t* rgb, std::int64_t source_tick) noexcept;
   /// Writes what is buffered, the final attributes (`outcome`, `complete` = true, `ticks`) and
   /// closes the file. Throws std::runtime_error naming the file on any earlier write error.
   void finish(const std::string& outcome);
@@ -63,11 +79,15 @@ class EpisodeRecorder final : public TickSink {
   long long raw_rows() const noexcept { return raw_rows_; }
   long long act_rows() const noexcept { return act_rows_; }
   const std::string& path() const noexcept { return path_; }
+  /// Frames written for `camera` so far, and how many of them repeat the previous one.
+  long long frames(size_t camera) const noexcept;
+  long long repeated_frames(size_t camera) const noexcept;
 
   struct Impl;  ///< HDF5 handles and row buffers (episode_recorder.cpp)
 
  private:
   void flush() noexcept;
+  void maybe_flush() noexcept;  // periodic flush, only when every camera has its frame
 
   std::string path_;
   std::unique_ptr<Impl> impl_;
