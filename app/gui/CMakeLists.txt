@@ -19,10 +19,10 @@ endif()
 set(CMAKE_AUTOMOC ON)
 add_library(teleop-gui SHARED
   gui_main.cpp main_window.cpp loop_runner.cpp plot_dock.cpp params_dock.cpp scene_view.cpp
-  urdf_model.cpp)
+  urdf_model.cpp recording_control.cpp episode_timeline.cpp)
 target_include_directories(teleop-gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teleop-gui PUBLIC
-  teleop_plugin_host teleop_engine teleop_plugin_sdk_gui Qt6::Widgets Qt6::OpenGLWidgets Qt6::PrintSupport
+  teleop_plugin_host teleop_engine teleop_recording teleop_plugin_sdk_gui Qt6::Widgets Qt6::OpenGLWidgets Qt6::PrintSupport
   QCustomPlotQt6::QCustomPlotQt6 assimp::assimp urdfdom::urdfdom_model PkgConfig::OSG)
 find_package(Threads REQUIRED)
 target_link_libraries(teleop-gui PRIVATE Threads::Threads)
@@ -38,3 +38,4 @@ install(TARGETS teleop-gui LIBRARY DESTINATION ${TELEOP_GUI_SUBDIR})
 set(TELEOP_GUI_BUILT ON PARENT_SCOPE)
 # teleop-console finds this library at <exe dir>/../${TELEOP_GUI_SUBDIR}.
 target_compile_definitions(teleop-console PRIVATE TELEOP_GUI_LIBDIR="${TELEOP_GUI_SUBDIR}")
+target_compile_definitions(teleop-gui PRIVATE TELEOP_VERSION="${PROJECT_VERSION}")

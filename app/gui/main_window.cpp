@@ -1,9 +1,8 @@
 #include "main_window.h"
 
-#include "teleop/host/scenario_paths.h"
-
 #include <QAction>
 #include <QApplication>
+#include <QDateTime>
 #include <QDialog>
 #include <QDialogButtonBox>
 #include <QDir>
@@ -27,11 +26,14 @@
 #include <QVBoxLayout>
 #include <cmath>
 
+#include "episode_timeline.h"
 #include "params_dock.h"
 #include "plot_dock.h"
+#include "recording_control.h"
 #include "scene_view.h"
 #include "teleop/core/types.h"
 #include "teleop/engine/session.h"
+#include "teleop/host/scenario_paths.h"
 #include "teleop/sdk/gui_panel.h"
 
 namespace teleop::gui {
@@ -120,6 +122,7 @@ MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainW
   scene_ = new SceneView(central);
   v->addWidget(banner_);
   v->addWidget(scene_, 1);
+  recording_ = std::make_unique<RecordingControl>(scene_);
   setCentralWidget(central);
 
   plots_ = new PlotPanel(this);
@@ -127,6 +130,11 @@ MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainW
   plot_dock->setObjectName(QStringLiteral("plotsDock"));
   plot_dock->setWidget(plots_);
   addDockWidget(Qt::RightDockWidgetArea, plot_dock);
+
+  timeline_ = new EpisodeTimeline(scene_, plots_, central);
+  timeline_->hide();
+  v->addWidget(timeline_);
+  connect(timeline_, &EpisodeTimeline::close_requested, this, &MainWindow::close_episode);
 
   params_ = new ParamsPanel(registry_, this);
   auto* params_dock = new QDockWidget(tr("Plugins & parameters"), this);
@@ -152,6 +160,11 @@ MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainW
   st_contact_ = new QLabel(this);
   st_safety_ = new QLabel(this);
   st_note_ = new QLabel(this);
+  st_rec_ = new QLabel(this);
+  st_rec_->setObjectName(QStringLiteral("recordIndicator"));
+  st_rec_->setStyleSheet(QStringLiteral("color: #d01010; font-weight: bold"));
+  st_rec_->hide();
+  statusBar()->addPermanentWidget(st_rec_);
   for (QLabel* l : {st_time_, st_rate_, st_overruns_, st_contact_, st_safety_}) {
     l->setMinimumWidth(150);
     statusBar()->addWidget(l);
@@ -174,10 +187,22 @@ MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainW
   update_status();
 }
 
-MainWindow::~MainWindow() { runner_.reset(); }
+MainWindow::~MainWindow() {
+  stop_recording(QStringLiteral("window closed"));  // finalize the file
+  runner_.reset();
+}
 
 void MainWindow::build_menus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(
+      tr("Open &episode…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this, [this] {
+        const QString f = QFileDialog::getOpenFileName(this, tr("Open episode"),
+                                                       QFileInfo(default_episode_path()).path(),
+                                                       tr("HDF5 episodes (*.h5 *.hdf5)"));
+        if (!f.isEmpty()) open_episode(f);
+      });
+  file->addAction(tr("&Close episode"), this, &MainWindow::close_episode);
+  file->addSeparator();
   file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
 
   scenario_menu_ = menuBar()->addMenu(tr("&Scenario"));
@@ -192,6 +217,20 @@ void MainWindow::build_menus() {
   step_->setShortcut(Qt::Key_Period);
   reset_ = sim->addAction(tr("&Reset"), this, &MainWindow::reset);
   reset_->setShortcut(Qt::CTRL | Qt::Key_R);
+
+  QMenu* rec = menuBar()->addMenu(tr("&Record"));
+  record_ = rec->addAction(tr("● &Record"), this, &MainWindow::toggle_recording);
+  record_->setCheckable(true);
+  record_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
+  record_->setToolTip(tr("Start/stop recording an HDF5 episode (default file name)"));
+  rec->addAction(tr("Record &to…"), this, [this] {
+    const QString f = QFileDialog::getSaveFileName(
+        this, tr("Record episode to"), default_episode_path(), tr("HDF5 episodes (*.h5 *.hdf5)"));
+    if (!f.isEmpty()) start_recording(f);
+  });
+  record_images_ = rec->addAction(tr("Record camera &images (3D view)"));
+  record_images_->setCheckable(true);
+  record_images_->setChecked(true);
 
   QMenu* view = menuBar()->addMenu(tr("&View"));
   view->addAction(tr("Camera: &front"), QKeySequence(Qt::ALT | Qt::Key_1), this,
@@ -211,6 +250,7 @@ void MainWindow::build_menus() {
   tb->addAction(start_pause_);
   tb->addAction(step_);
   tb->addAction(reset_);
+  tb->addAction(record_);
   tb->addSeparator();
   tb->addAction(tr("Front"), this, [this] { scene_->set_camera(CameraPreset::kFront); });
   tb->addAction(tr("Side"), this, [this] { scene_->set_camera(CameraPreset::kSide); });
@@ -338,6 +378,8 @@ bool MainWindow::open_scenario(const QString& path, const QStringList& sets) {
         tr("%1: %2\n\nThe current scenario stays loaded.").arg(path, QString::fromUtf8(e.what())));
     return false;
   }
+  stop_recording(QStringLiteral("scenario switched"));
+  if (episode_open()) close_episode();
   runner_->load(std::move(session));
   scenario_ = sc;
   has_scenario_ = true;
@@ -374,6 +416,7 @@ QString MainWindow::scenario_name() const {
 bool MainWindow::safety_banner_visible() const { return banner_->isVisible(); }
 
 void MainWindow::start() {
+  if (episode_open()) close_episode();
   if (!has_scenario_ || safety_latched_) return;
   runner_->set_running(true);
   start_pause_->setText(tr("&Pause"));
@@ -400,6 +443,7 @@ void MainWindow::step_once() {
 void MainWindow::reset() {
   if (!has_scenario_) return;
   pause();
+  stop_recording(QStringLiteral("reset"));
   try {
     runner_->load(make_session(scenario_));
   } catch (const std::exception& e) {
@@ -432,6 +476,8 @@ bool MainWindow::apply_parameters() {
     return false;
   }
   const bool remote_changed = sc.remote.plugin != scenario_.remote.plugin;
+  // The episode's scenario_yaml would no longer describe the run: finalize it.
+  stop_recording(QStringLiteral("parameters changed"));
   runner_->reconfigure(std::move(session));
   scenario_ = sc;
   if (remote_changed) scene_->set_scenario(sc, resource_dir_);
@@ -446,6 +492,11 @@ bool MainWindow::apply_parameters() {
 void MainWindow::drain() {
   TickRecord r;
   bool any = false;
+  if (episode_open()) {  // the timeline owns the scene and plots; the loop is paused
+    while (runner_->ring().pop(r)) {
+    }
+    return;
+  }
   while (runner_->ring().pop(r)) {
     if (r.tick <= last_tick_) {  // a new session started: clear the plots and the trace
       plots_->clear();
@@ -454,15 +505,21 @@ void MainWindow::drain() {
     last_tick_ = r.tick;
     plots_->add(r);
     scene_->add_record(r);
+    recording_->add(r);  // after the trace: a camera frame shows the trace up to r
     if (r.events & kEventSafetyStop) safety_latched_ = true;
     last_ = r;
     any = true;
   }
+  const int captured = recording_->end_drain();
   if (any) {
     have_last_ = true;
     scene_->show_state(last_);
   }
   const Outcome o = runner_->outcome();
+  // The run ended (duration, safety stop, chalk broken) and every record is drained: finalize.
+  if (recording_->active() && o != Outcome::kRunning && !any && !runner_->running()) {
+    stop_recording(QString::fromLatin1(to_string(o)));
+  }
   if ((o == Outcome::kSafetyStop || o == Outcome::kChalkBroken || safety_latched_) &&
       !banner_->isVisible() && has_scenario_) {
     safety_latched_ = true;
@@ -475,7 +532,9 @@ void MainWindow::drain() {
   }
   if (start_pause_->text() == tr("&Pause") && !runner_->running() && o != Outcome::kRunning)
     pause();
-  scene_->update();
+  // A camera capture has just rendered the view (a frame at most one drain old): skip the second
+  // render, which halves the GUI's rendering cost while recording images.
+  if (captured == 0) scene_->update();
 }
 
 void MainWindow::update_status() {
@@ -495,9 +554,135 @@ void MainWindow::update_status() {
       o == Outcome::kRunning || o == Outcome::kSuccess
           ? QString()
           : QStringLiteral("color: white; background: #c0141e; font-weight: bold"));
+  update_record_indicator();
   st_note_->setText(tr("%1 · 3D %2 fps")
                         .arg(QString::fromStdString(runner_->scheduling_note()))
                         .arg(scene_->fps(), 0, 'f', 0));
+}
+
+QString MainWindow::default_episode_path() const {
+  const QString dir = QDir(QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation))
+                          .filePath(QStringLiteral("teleop-console/episodes"));
+  QString name = has_scenario_ ? QFileInfo(scenario_path_).completeBaseName() : QString();
+  if (name.isEmpty()) name = QStringLiteral("episode");
+  return QDir(dir).filePath(
+      QStringLiteral("%1-%2.h5")
+          .arg(name, QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))));
+}
+
+bool MainWindow::recording() const { return recording_->active(); }
+
+bool MainWindow::start_recording(const QString& path_in) {
+  if (!has_scenario_ || episode_open()) {
+    show_error(tr("Not recording"), tr("Load a scenario (and close the episode) first."));
+    update_record_indicator();
+    return false;
+  }
+  const QString path = path_in.isEmpty() ? default_episode_path() : path_in;
+  QDir().mkpath(QFileInfo(path).absolutePath());
+  try {
+    recording_->start(path, gui_episode_info(scenario_, registry_), record_images_->isChecked());
+  } catch (const std::exception& e) {
+    show_error(tr("Not recording"), QString::fromUtf8(e.what()));
+    update_record_indicator();
+    return false;
+  }
+  last_error_.clear();
+  update_record_indicator();
+  return true;
+}
+
+bool MainWindow::stop_recording(const QString& outcome) {
+  if (!recording_ || !recording_->active()) return true;
+  bool ok = true;
+  try {
+    last_summary_ = recording_->stop(outcome.toStdString());
+    statusBar()->showMessage(tr("Recorded %1").arg(last_summary_), 10000);
+  } catch (const std::exception& e) {
+    ok = false;
+    show_error(tr("Recording failed"), QString::fromUtf8(e.what()));
+  }
+  update_record_indicator();
+  return ok;
+}
+
+void MainWindow::toggle_recording() {
+  if (recording_->active()) {
+    stop_recording();
+  } else {
+    start_recording();
+  }
+}
+
+void MainWindow::update_record_indicator() {
+  const bool on = recording_->active();
+  if (record_->isChecked() != on) record_->setChecked(on);
+  record_->setText(on ? tr("■ Stop &recording") : tr("● &Record"));
+  st_rec_->setVisible(on);
+  if (!on) return;
+  const double s = recording_->elapsed_s();
+  QString text = tr("● REC %1:%2  %3  %4 ticks")
+                     .arg(static_cast<int>(s) / 60, 2, 10, QLatin1Char('0'))
+                     .arg(std::fmod(s, 60.0), 4, 'f', 1, QLatin1Char('0'))
+                     .arg(QFileInfo(recording_->path()).fileName())
+                     .arg(recording_->ticks());
+  if (recording_->frames() > 0) {
+    text += tr(", %1 frames (%2 repeated)")
+                .arg(recording_->frames())
+                .arg(recording_->repeated_frames());
+  }
+  st_rec_->setText(text);
+}
+
+bool MainWindow::episode_open() const { return timeline_->episode() != nullptr; }
+
+bool MainWindow::open_episode(const QString& path) {
+  std::unique_ptr<recording::EpisodeReader> ep;
+  try {
+    ep = std::make_unique<recording::EpisodeReader>(path.toStdString());
+  } catch (const std::exception& e) {
+    show_error(tr("Episode not opened"), QString::fromUtf8(e.what()));
+    return false;
+  }
+  // The scene (board, arm) comes from the episode's resolved scenario; when it no longer loads
+  // (a plugin missing here), the current scenario's scene is used and the status bar says why.
+  Scenario sc = scenario_;
+  QString scene_note;
+  try {
+    sc = load_scenario_text(ep->scenario_yaml(), path.toStdString() + " (scenario_yaml)",
+                            QFileInfo(path).absolutePath().toStdString(), {}, registry_);
+  } catch (const std::exception& e) {
+    if (!has_scenario_) {
+      show_error(tr("Episode not opened"), QString::fromUtf8(e.what()));
+      return false;
+    }
+    scene_note = tr("episode scenario not loaded (%1): showing it in the current scene")
+                     .arg(QString::fromUtf8(e.what()));
+  }
+  pause();
+  stop_recording(QStringLiteral("episode opened"));
+  scene_->set_scenario(sc, resource_dir_);
+  configure_plots(plots_, sc);
+  timeline_->open(std::move(ep));
+  timeline_->show();
+  setWindowTitle(tr("%1 — episode %2 — Teleop Console")
+                     .arg(QString::fromStdString(sc.name), QFileInfo(path).fileName()));
+  if (!scene_note.isEmpty()) statusBar()->showMessage(scene_note, 15000);
+  last_error_.clear();
+  return true;
+}
+
+void MainWindow::close_episode() {
+  if (!episode_open()) return;
+  timeline_->close_episode();
+  timeline_->hide();
+  plots_->clear();
+  if (has_scenario_) {
+    scene_->set_scenario(scenario_, resource_dir_);
+    configure_plots(plots_, scenario_);
+    if (have_last_) scene_->show_state(last_);
+    setWindowTitle(tr("%1 — Teleop Console").arg(QString::fromStdString(scenario_.name)));
+  }
 }
 
 void MainWindow::show_plugins_dialog() {

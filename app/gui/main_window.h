@@ -25,6 +25,8 @@ namespace teleop::gui {
 class PlotPanel;
 class ParamsPanel;
 class SceneView;
+class RecordingControl;
+class EpisodeTimeline;
 
 /// The main window.
 class MainWindow : public QMainWindow {
@@ -74,6 +76,32 @@ class MainWindow : public QMainWindow {
   /// The last tick record drained from the loop (zero before the first).
   const TickRecord& last_record() const { return last_; }
 
+  // Recording (Record menu, docs/recording.md) and episodes (File > Open Episode).
+  /// Starts recording the running scenario to `path` (default_episode_path() when empty);
+  /// false (and the reason in a dialog and last_error()) on failure.
+  bool start_recording(const QString& path = QString());
+  /// Finalizes the recording (no-op when none); false on a write error.
+  bool stop_recording(const QString& outcome = QStringLiteral("stopped"));
+  /// True while recording.
+  bool recording() const;
+  /// The recording state (file, elapsed time, counters).
+  const RecordingControl& recorder() const { return *recording_; }
+  /// `<episodes folder>/<scenario>-<yyyyMMdd-HHmmss>.h5`, the folder being
+  /// $XDG_DATA_HOME/teleop-console/episodes.
+  QString default_episode_path() const;
+  /// The Record toolbar/menu action (checkable: checked while recording).
+  QAction* record_action() const { return record_; }
+  /// The summary of the last finished recording ("episode ... (N ticks, ...)").
+  QString last_recording_summary() const { return last_summary_; }
+  /// Stops the loop and any recording and opens `path` in the episode timeline; false (and the
+  /// reason) when the file is not a readable episode.
+  bool open_episode(const QString& path);
+  /// Leaves the episode timeline and shows the live scenario again.
+  void close_episode();
+  /// True while an episode is open.
+  bool episode_open() const;
+  EpisodeTimeline* timeline() const { return timeline_; }
+
  public slots:
   void start();
   void pause();
@@ -91,6 +119,8 @@ class MainWindow : public QMainWindow {
   void show_error(const QString& title, const QString& text);
   std::unique_ptr<Session> make_session(const Scenario& sc);
   void update_device_panel(const Scenario& sc);
+  void toggle_recording();
+  void update_record_indicator();
 
   host::PluginHost host_;
   BlockRegistry registry_;
@@ -127,6 +157,12 @@ class MainWindow : public QMainWindow {
   TickRecord last_{};
   bool have_last_ = false;
   bool safety_latched_ = false;
+  std::unique_ptr<RecordingControl> recording_;
+  EpisodeTimeline* timeline_ = nullptr;
+  QAction* record_ = nullptr;
+  QAction* record_images_ = nullptr;
+  QLabel* st_rec_ = nullptr;
+  QString last_summary_;
 };
 
 }  // namespace teleop::gui

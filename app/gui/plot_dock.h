@@ -32,6 +32,8 @@ class PlotPanel : public QWidget {
   void refresh();
   /// Points currently held in the force graph.
   int point_count() const;
+  /// Time of the last record added (s): the right edge of the window.
+  double last_time() const { return last_t_; }
   /// Mean time of the last replots (ms).
   double mean_replot_ms() const { return replot_ms_; }
   /// Writes the visible window as CSV / PNG; false on I/O failure.

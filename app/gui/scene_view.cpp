@@ -2,9 +2,11 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QImage>
 #include <QMouseEvent>
 #include <QWheelEvent>
 #include <cmath>
+#include <cstring>
 #include <osg/BlendFunc>
 #include <osg/Depth>
 #include <osg/Geode>
@@ -230,6 +232,7 @@ void SceneView::add_record(const TickRecord& r) {
 }
 
 void SceneView::show_state(const TickRecord& r) {
+  shown_ = r;
   const osg::Vec3d tip = v3(r.p_ee);
   last_tip_ = tip;
   tool_->setMatrix(osg::Matrix::translate(tip));
@@ -322,6 +325,21 @@ void SceneView::paintGL() {
     fps_frames_ = 0;
     fps_timer_.restart();
   }
+}
+
+std::vector<std::uint8_t> SceneView::capture_rgb(int width, int height) {
+  // grabFramebuffer() runs paintGL() into the widget's FBO and reads it back.
+  const QImage full = grabFramebuffer();
+  std::vector<std::uint8_t> out(static_cast<size_t>(width) * height * 3, 0);
+  if (full.isNull()) return out;
+  QImage img = full.scaled(width, height, Qt::KeepAspectRatioByExpanding, Qt::SmoothTransformation);
+  img = img.copy((img.width() - width) / 2, (img.height() - height) / 2, width, height)
+            .convertToFormat(QImage::Format_RGB888);
+  for (int y = 0; y < height; ++y) {
+    std::memcpy(out.data() + static_cast<size_t>(y) * width * 3, img.constScanLine(y),
+                static_cast<size_t>(width) * 3);
+  }
+  return out;
 }
 
 namespace {

@@ -3,6 +3,7 @@
 /// (compatibility profile, embedded graphics window, default FBO set in every paintGL).
 #include <QElapsedTimer>
 #include <QOpenGLWidget>
+#include <cstdint>
 #include <memory>
 #include <osg/Geometry>
 #include <osg/Material>
@@ -10,6 +11,7 @@
 #include <osg/ref_ptr>
 #include <osgViewer/GraphicsWindow>
 #include <osgViewer/Viewer>
+#include <vector>
 
 #include "teleop/engine/scenario.h"
 #include "teleop/engine/tick_record.h"
@@ -42,6 +44,13 @@ class SceneView : public QOpenGLWidget {
   /// Frames rendered since construction, and the mean fps over the last second.
   std::int64_t frames() const { return frames_; }
   double fps() const { return fps_; }
+  /// Renders the view now and returns it as `height` x `width` x 3 RGB bytes (scaled to cover,
+  /// centre-cropped), for the episode's camera frames. GUI thread; costs one render.
+  std::vector<std::uint8_t> capture_rgb(int width, int height);
+  /// The record show_state() last displayed (for tests and the episode timeline).
+  const TickRecord& shown() const { return shown_; }
+  /// Points in the chalk trace.
+  size_t trace_size() const { return trace_points_->size(); }
   /// Non-empty when the URDF or a mesh failed to load (the view then draws the point tool).
   QString load_error() const { return load_error_; }
 
@@ -82,6 +91,7 @@ class SceneView : public QOpenGLWidget {
   QElapsedTimer fps_timer_;
   std::int64_t fps_frames_ = 0;
   double dpr_ = 1.0;
+  TickRecord shown_{};
 };
 
 }  // namespace teleop::gui

@@ -18,6 +18,12 @@ endif()
 set(CMAKE_AUTOMOC ON)
 add_executable(test_gui test_gui.cpp)
 target_link_libraries(test_gui PRIVATE teleop-gui Qt6::Test)
+# Recording from the GUI and the episode timeline (issue 8); checks the file with python3-h5py.
+add_executable(test_gui_recording test_gui_recording.cpp)
+target_link_libraries(test_gui_recording PRIVATE teleop-gui Qt6::Test)
+target_compile_definitions(test_gui_recording PRIVATE
+  TELEOP_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios"
+  TELEOP_CHECK_EPISODE="${PROJECT_SOURCE_DIR}/tests/hdf5/check_episode.py")
 find_program(XVFB_RUN xvfb-run)
 if(NOT XVFB_RUN)
   message(STATUS "tests/gui: xvfb-run not found, GUI test not registered")
@@ -27,3 +33,13 @@ add_test(NAME gui.MainWindow
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_gui>)
 set_tests_properties(gui.MainWindow PROPERTIES TIMEOUT 180 LABELS gui
   ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-config")
+execute_process(COMMAND /usr/bin/python3 -c "import h5py, numpy" RESULT_VARIABLE h5py_missing
+                OUTPUT_QUIET ERROR_QUIET)
+if(h5py_missing)
+  message(STATUS "tests/gui: /usr/bin/python3 has no h5py (python3-h5py): gui.Recording skipped")
+  return()
+endif()
+add_test(NAME gui.Recording
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_gui_recording>)
+set_tests_properties(gui.Recording PROPERTIES TIMEOUT 120 LABELS gui
+  ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-rec;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-rec-config")
