@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "episode_timeline.h"
 #include "main_window.h"
 #include "teleop/host/scenario_paths.h"
 #include "teleop_gui.h"
@@ -54,7 +55,13 @@ extern "C" int teleop_gui_main(int argc, char** argv) {
   const QCommandLineOption set(QStringLiteral("set"),
                                QStringLiteral("Override a scenario key. Repeatable."),
                                QStringLiteral("KEY=VALUE"));
-  cli.addOptions({scenario, plugin_path, screenshot, run_for, seed, duration, set});
+  const QCommandLineOption episode(QStringLiteral("episode"),
+                                   QStringLiteral("Open an HDF5 episode in the timeline."),
+                                   QStringLiteral("FILE.h5"));
+  const QCommandLineOption at(QStringLiteral("at"),
+                              QStringLiteral("With --episode: show the episode at this time (s)."),
+                              QStringLiteral("S"), QStringLiteral("0"));
+  cli.addOptions({scenario, plugin_path, screenshot, run_for, seed, duration, set, episode, at});
   // Options of headless mode only are accepted and ignored here.
   cli.addOption(QCommandLineOption(QStringLiteral("out"), QString(), QStringLiteral("V")));
   cli.addOption(QCommandLineOption(QStringLiteral("quiet")));
@@ -77,7 +84,24 @@ extern "C" int teleop_gui_main(int argc, char** argv) {
   }
   const bool loaded = cli.isSet(scenario) ? window.open_scenario(scenario_path, sets)
                                           : window.open_default_scenario(sets);
-  if (cli.isSet(screenshot)) {
+  if (cli.isSet(episode)) {
+    if (!window.open_episode(cli.value(episode))) {
+      std::fprintf(stderr, "teleop-console: %s\n", qPrintable(window.last_error()));
+      if (cli.isSet(screenshot)) return 2;
+    } else {
+      window.timeline()->set_index(
+          window.timeline()->episode()->index_at(cli.value(at).toDouble()));
+    }
+  }
+  if (cli.isSet(screenshot) && cli.isSet(episode)) {  // the episode as shown, no run
+    const QString file = cli.value(screenshot);
+    QTimer::singleShot(500, &window, [&window, file] {
+      const bool ok = window.grab().save(file, "PNG");
+      std::fprintf(stderr, "teleop-console: %s %s\n", ok ? "saved" : "could not save",
+                   qPrintable(file));
+      QApplication::exit(ok ? 0 : 1);
+    });
+  } else if (cli.isSet(screenshot)) {
     if (!loaded) {
       std::fprintf(stderr, "teleop-console: no scenario loaded: %s\n",
                    qPrintable(window.last_error()));

@@ -131,9 +131,14 @@ MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainW
   plot_dock->setWidget(plots_);
   addDockWidget(Qt::RightDockWidgetArea, plot_dock);
 
-  timeline_ = new EpisodeTimeline(scene_, plots_, central);
-  timeline_->hide();
-  v->addWidget(timeline_);
+  // The episode timeline: a bottom toolbar across the window, shown while an episode is open.
+  timeline_ = new EpisodeTimeline(scene_, plots_, this);
+  timeline_bar_ = new QToolBar(tr("Episode timeline"), this);
+  timeline_bar_->setObjectName(QStringLiteral("episodeToolbar"));
+  timeline_bar_->setMovable(false);
+  timeline_bar_->addWidget(timeline_);
+  addToolBar(Qt::BottomToolBarArea, timeline_bar_);
+  timeline_bar_->hide();
   connect(timeline_, &EpisodeTimeline::close_requested, this, &MainWindow::close_episode);
 
   params_ = new ParamsPanel(registry_, this);
@@ -649,8 +654,10 @@ bool MainWindow::open_episode(const QString& path) {
   Scenario sc = scenario_;
   QString scene_note;
   try {
+    // Relative paths in the resolved YAML are the defaults (e.g. urdf: robots/ur5e.urdf), which
+    // are relative to the resource folder.
     sc = load_scenario_text(ep->scenario_yaml(), path.toStdString() + " (scenario_yaml)",
-                            QFileInfo(path).absolutePath().toStdString(), {}, registry_);
+                            resource_dir_.toStdString(), {}, registry_);
   } catch (const std::exception& e) {
     if (!has_scenario_) {
       show_error(tr("Episode not opened"), QString::fromUtf8(e.what()));
@@ -664,7 +671,7 @@ bool MainWindow::open_episode(const QString& path) {
   scene_->set_scenario(sc, resource_dir_);
   configure_plots(plots_, sc);
   timeline_->open(std::move(ep));
-  timeline_->show();
+  timeline_bar_->show();
   setWindowTitle(tr("%1 — episode %2 — Teleop Console")
                      .arg(QString::fromStdString(sc.name), QFileInfo(path).fileName()));
   if (!scene_note.isEmpty()) statusBar()->showMessage(scene_note, 15000);
@@ -675,7 +682,7 @@ bool MainWindow::open_episode(const QString& path) {
 void MainWindow::close_episode() {
   if (!episode_open()) return;
   timeline_->close_episode();
-  timeline_->hide();
+  timeline_bar_->hide();
   plots_->clear();
   if (has_scenario_) {
     scene_->set_scenario(scenario_, resource_dir_);

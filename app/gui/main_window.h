@@ -18,6 +18,7 @@ class QStackedWidget;
 class QLabel;
 class QMenu;
 class QTimer;
+class QToolBar;
 class QWidget;
 
 namespace teleop::gui {
@@ -159,6 +160,7 @@ class MainWindow : public QMainWindow {
   bool safety_latched_ = false;
   std::unique_ptr<RecordingControl> recording_;
   EpisodeTimeline* timeline_ = nullptr;
+  QToolBar* timeline_bar_ = nullptr;
   QAction* record_ = nullptr;
   QAction* record_images_ = nullptr;
   QLabel* st_rec_ = nullptr;

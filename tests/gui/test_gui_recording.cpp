@@ -89,7 +89,7 @@ class GuiRecordingTest : public QObject {
     QVERIFY(ep.size() > 1000);
     QVERIFY(w.open_episode(file));
     QVERIFY(w.episode_open());
-    QVERIFY(w.timeline()->isVisible());
+    QVERIFY(w.timeline()->isVisibleTo(&w));
     QVERIFY(!w.runner().running());
     const std::int64_t ticks_before = w.runner().ticks();
     for (size_t i : {ep.size() - 1, ep.size() / 2, size_t{10}, ep.size() * 3 / 4}) {
@@ -139,7 +139,7 @@ class GuiRecordingTest : public QObject {
     QVERIFY(w.episode_open());  // the open episode stays
     w.close_episode();
     QVERIFY(!w.episode_open());
-    QVERIFY(!w.timeline()->isVisible());
+    QVERIFY(!w.timeline()->isVisibleTo(&w));
   }
 
   void switching_scenario_finalizes_the_recording() {

@@ -1,11 +1,15 @@
 #!/usr/bin/python3
 """Checks an HDF5 episode written by `teleop-console --record` (docs/recording.md).
 
-check_episode.py FILE [--killed] [--ticks N] [--decimation D]
+check_episode.py FILE [--killed] [--ticks N] [--decimation D] [--images WxH] [--gui]
   ACT datasets exist with the right shapes, dtypes and equal lengths; /raw/ datasets all have the
   same length; the ACT length matches the decimation; the root attributes are there. Every
   dataset is read in full (a corrupt chunk fails). --killed: the run was killed, so `complete`
   must be False and lengths > 0; otherwise `complete` is True and /raw/ has --ticks rows.
+  ACT rows are the ticks that are multiples of the decimation (a GUI recording can start at any
+  tick). --images WxH: /observations/images/view is N x H x W x 3 uint8, compressed, a real
+  render (many colours), with /observations/image_ticks/view and `repeated_frames`. --gui: the
+  episode says it was recorded from the GUI.
 """
 import argparse
 import math
@@ -25,6 +29,8 @@ ap.add_argument("file")
 ap.add_argument("--killed", action="store_true")
 ap.add_argument("--ticks", type=int, default=0)
 ap.add_argument("--decimation", type=int, default=20)
+ap.add_argument("--images", default="")
+ap.add_argument("--gui", action="store_true")
 a = ap.parse_args()
 
 f = h5py.File(a.file, "r")
@@ -82,8 +88,15 @@ if len(set(raw_lengths.values())) != 1:
 m = raw_lengths["t"]
 if m == 0 or n == 0:
     fail("empty episode (raw %d rows, ACT %d rows)" % (m, n))
-if n != math.ceil(m / a.decimation):
+ticks = f["raw/tick"][...]
+on_row = ticks % a.decimation == 0
+if n != int(np.count_nonzero(on_row)):
+    fail("ACT has %d rows, expected %d (ticks that are multiples of %d)"
+         % (n, np.count_nonzero(on_row), a.decimation))
+if ticks[0] == 0 and n != math.ceil(m / a.decimation):
     fail("ACT has %d rows, expected ceil(%d / %d)" % (n, m, a.decimation))
+if not np.all(np.diff(ticks) == 1):
+    fail("/raw/tick has gaps")
 if a.ticks and m != a.ticks:
     fail("/raw/ has %d rows, expected %d" % (m, a.ticks))
 t = f["raw/t"][...]
@@ -94,7 +107,36 @@ q = f["observations/qpos"][...]
 qv = f["observations/qvel"][...]
 if n > 1 and not np.allclose(qv[1:], np.diff(q, axis=0) * rate, rtol=1e-9, atol=1e-12):
     fail("qvel is not the backward difference of qpos at %g Hz" % rate)
-if not np.allclose(f["observations/t"][...], t[::a.decimation]):
+if not np.allclose(f["observations/t"][...], t[on_row]):
     fail("/observations/t is not /raw/t decimated")
+if a.gui and f.attrs.get("recorded_from") != "gui":
+    fail("attribute recorded_from = %r, expected 'gui'" % f.attrs.get("recorded_from"))
+if a.images:
+    w, h = (int(x) for x in a.images.split("x"))
+    if "observations/images/view" not in f:
+        fail("dataset /observations/images/view missing")
+    img = f["observations/images/view"]
+    if img.dtype != np.uint8 or img.shape != (n, h, w, 3):
+        fail("images/view: %s %s, expected uint8 (%d, %d, %d, 3)" % (img.dtype, img.shape, n, h, w))
+    if img.chunks is None or img.compression != "gzip":
+        fail("images/view: not chunked and deflate-compressed")
+    frames = img[...]
+    it = f["observations/image_ticks/view"][...]
+    if it.shape != (n,):
+        fail("image_ticks/view: shape %s, expected (%d,)" % (it.shape, n))
+    rep = int(img.attrs["repeated_frames"])
+    if not 0 <= rep < n:
+        fail("repeated_frames = %d of %d frames" % (rep, n))
+    act_ticks = ticks[on_row]
+    if np.any(it > act_ticks):
+        fail("a frame shows a tick after its ACT row")
+    if np.count_nonzero(it == act_ticks) < n - rep:
+        fail("%d frames show their own row's tick, expected %d" % (np.count_nonzero(it == act_ticks), n - rep))
+    mid = frames[n // 2].reshape(-1, 3).astype(np.int64)
+    colours = len(np.unique(mid[:, 0] * 65536 + mid[:, 1] * 256 + mid[:, 2]))
+    if colours < 50:
+        fail("images/view frame %d has %d colours: not a real render" % (n // 2, colours))
+    print("check_episode: images/view %s, %d repeated, frame %d has %d colours"
+          % (img.shape, rep, n // 2, colours))
 print("check_episode: OK: %s: %d raw rows, %d ACT rows (dof %d), complete=%s"
       % (a.file, m, n, dof, bool(f.attrs["complete"])))
