@@ -9,6 +9,7 @@
 
 #include "episode_timeline.h"
 #include "main_window.h"
+#include "recording_control.h"
 #include "teleop/host/scenario_paths.h"
 #include "teleop_gui.h"
 
@@ -61,7 +62,12 @@ extern "C" int teleop_gui_main(int argc, char** argv) {
   const QCommandLineOption at(QStringLiteral("at"),
                               QStringLiteral("With --episode: show the episode at this time (s)."),
                               QStringLiteral("S"), QStringLiteral("0"));
-  cli.addOptions({scenario, plugin_path, screenshot, run_for, seed, duration, set, episode, at});
+  const QCommandLineOption record(
+      QStringLiteral("record"),
+      QStringLiteral("Record an HDF5 episode from the start of the run (Record menu)."),
+      QStringLiteral("FILE.h5"));
+  cli.addOptions(
+      {scenario, plugin_path, screenshot, run_for, seed, duration, set, episode, at, record});
   // Options of headless mode only are accepted and ignored here.
   cli.addOption(QCommandLineOption(QStringLiteral("out"), QString(), QStringLiteral("V")));
   cli.addOption(QCommandLineOption(QStringLiteral("quiet")));
@@ -101,6 +107,9 @@ extern "C" int teleop_gui_main(int argc, char** argv) {
                    qPrintable(file));
       QApplication::exit(ok ? 0 : 1);
     });
+  } else if (cli.isSet(record) && !cli.isSet(screenshot) && loaded) {
+    const QString rec = cli.value(record);
+    QTimer::singleShot(0, &window, [&window, rec] { window.start_recording(rec); });
   } else if (cli.isSet(screenshot)) {
     if (!loaded) {
       std::fprintf(stderr, "teleop-console: no scenario loaded: %s\n",
@@ -109,9 +118,23 @@ extern "C" int teleop_gui_main(int argc, char** argv) {
     }
     const QString file = cli.value(screenshot);
     const double seconds = cli.value(run_for).toDouble();
-    QTimer::singleShot(300, &window, [&window] { window.start(); });
+    const QString rec = cli.value(record);
+    QTimer::singleShot(300, &window, [&window, rec] {
+      if (!rec.isEmpty()) window.start_recording(rec);
+      window.start();
+    });
     QTimer::singleShot(300 + static_cast<int>(seconds * 1000), &window, [&window, file] {
       window.pause();
+      if (window.recording()) {
+        const double capture_ms = window.recorder().mean_capture_ms();
+        window.stop_recording();
+        std::fprintf(stderr,
+                     "teleop-console: %s; frame capture %.2f ms mean; loop overruns %lld (max "
+                     "late %.2f ms)\n",
+                     qPrintable(window.last_recording_summary()), capture_ms,
+                     static_cast<long long>(window.runner().overruns()),
+                     window.runner().max_lateness_us() / 1000.0);
+      }
       QTimer::singleShot(150, &window, [&window, file] {
         const bool ok = window.grab().save(file, "PNG");
         std::fprintf(stderr, "teleop-console: %s %s\n", ok ? "saved" : "could not save",

@@ -515,7 +515,7 @@ void MainWindow::drain() {
     last_ = r;
     any = true;
   }
-  const int captured = recording_->end_drain();
+  recording_->end_drain();
   if (any) {
     have_last_ = true;
     scene_->show_state(last_);
@@ -537,9 +537,7 @@ void MainWindow::drain() {
   }
   if (start_pause_->text() == tr("&Pause") && !runner_->running() && o != Outcome::kRunning)
     pause();
-  // A camera capture has just rendered the view (a frame at most one drain old): skip the second
-  // render, which halves the GUI's rendering cost while recording images.
-  if (captured == 0) scene_->update();
+  scene_->update();
 }
 
 void MainWindow::update_status() {

@@ -65,7 +65,7 @@ void RecordingControl::add(const TickRecord& r) {
   last_tick_ = r.tick;
   rec_->push(r);
   if (!images_ || r.tick % decimation_ != 0) return;
-  if (captures_ >= kMaxCapturesPerDrain) {
+  if (captures_ > 0 && drain_ms_ >= kCaptureBudgetMsPerDrain) {
     ++gui_repeats_;
     rec_->push_frame(0, {}, r.tick);  // the GUI is behind: repeat the previous frame
     return;
@@ -75,7 +75,9 @@ void RecordingControl::add(const TickRecord& r) {
   t.start();
   scene_->show_state(r);
   std::vector<std::uint8_t> rgb = scene_->capture_rgb(kCameraWidth, kCameraHeight);
-  capture_ms_ += t.nsecsElapsed() * 1e-6;
+  const double ms = t.nsecsElapsed() * 1e-6;
+  capture_ms_ += ms;
+  drain_ms_ += ms;
   ++captured_;
   rec_->push_frame(0, std::move(rgb), r.tick);
 }

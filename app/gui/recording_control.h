@@ -20,9 +20,10 @@ class SceneView;
 /// Size of the `view` camera frames (pixels).
 inline constexpr int kCameraWidth = 320;
 inline constexpr int kCameraHeight = 240;
-/// At most this many frames are rendered per GUI drain; further ACT rows of the same drain (the
-/// GUI fell behind the loop) repeat the last frame (`repeated_frames` attribute).
-inline constexpr int kMaxCapturesPerDrain = 2;
+/// Frames are rendered during one GUI drain until this much GUI-thread time is spent on them
+/// (at least one per drain); further ACT rows of the same drain (the GUI fell behind the loop)
+/// repeat the last frame (`repeated_frames` attribute).
+inline constexpr double kCaptureBudgetMsPerDrain = 30.0;
 
 /// The root attributes of an episode recorded from the GUI, as headless `--record` writes them
 /// (scenario YAML, seed, rates, plugin ids/versions, `sim`) plus `recorded_from` = "gui".
@@ -52,6 +53,7 @@ class RecordingControl {
   int end_drain() {
     const int n = captures_;
     captures_ = 0;
+    drain_ms_ = 0.0;
     return n;
   }
 
@@ -71,6 +73,7 @@ class RecordingControl {
   bool images_ = false;
   int decimation_ = 20;
   int captures_ = 0;
+  double drain_ms_ = 0.0;  // capture time spent in this drain
   long long gui_repeats_ = 0;
   long long captured_ = 0;
   double capture_ms_ = 0.0;

@@ -4,6 +4,7 @@
 #include <QFileInfo>
 #include <QImage>
 #include <QMouseEvent>
+#include <QOpenGLFramebufferObject>
 #include <QWheelEvent>
 #include <cmath>
 #include <cstring>
@@ -104,7 +105,13 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
   fps_timer_.start();
 }
 
-SceneView::~SceneView() = default;
+SceneView::~SceneView() {
+  if (capture_fbo_) {  // the FBO belongs to this widget's context
+    makeCurrent();
+    capture_fbo_.reset();
+    doneCurrent();
+  }
+}
 
 void SceneView::build_static() {
   // Tool tip sphere (coloured by contact state) with a holder cylinder for the point tool.
@@ -328,13 +335,30 @@ void SceneView::paintGL() {
 }
 
 std::vector<std::uint8_t> SceneView::capture_rgb(int width, int height) {
-  // grabFramebuffer() runs paintGL() into the widget's FBO and reads it back.
-  const QImage full = grabFramebuffer();
   std::vector<std::uint8_t> out(static_cast<size_t>(width) * height * 3, 0);
-  if (full.isNull()) return out;
-  QImage img = full.scaled(width, height, Qt::KeepAspectRatioByExpanding, Qt::SmoothTransformation);
-  img = img.copy((img.width() - width) / 2, (img.height() - height) / 2, width, height)
-            .convertToFormat(QImage::Format_RGB888);
+  if (!viewer_ || !isValid()) return out;
+  // Render the same camera at the frame size into an FBO of its own: far fewer pixels than the
+  // widget (llvmpipe is fill-bound), and no scaling afterwards.
+  makeCurrent();
+  if (!capture_fbo_ || capture_fbo_->size() != QSize(width, height)) {
+    capture_fbo_ = std::make_unique<QOpenGLFramebufferObject>(
+        width, height, QOpenGLFramebufferObject::CombinedDepthStencil);
+  }
+  osg::Camera* cam = viewer_->getCamera();
+  const osg::ref_ptr<osg::Viewport> saved_vp = new osg::Viewport(*cam->getViewport());
+  const osg::Matrixd saved_proj = cam->getProjectionMatrix();
+  cam->setViewport(0, 0, width, height);
+  cam->setProjectionMatrixAsPerspective(40.0, static_cast<double>(width) / height, 0.01, 50.0);
+  capture_fbo_->bind();
+  window_->setDefaultFboId(capture_fbo_->handle());
+  viewer_->frame();
+  const QImage img = capture_fbo_->toImage().convertToFormat(QImage::Format_RGB888);
+  capture_fbo_->release();
+  cam->setViewport(saved_vp.get());
+  cam->setProjectionMatrix(saved_proj);
+  window_->setDefaultFboId(defaultFramebufferObject());
+  doneCurrent();
+  if (img.width() != width || img.height() != height) return out;
   for (int y = 0; y < height; ++y) {
     std::memcpy(out.data() + static_cast<size_t>(y) * width * 3, img.constScanLine(y),
                 static_cast<size_t>(width) * 3);

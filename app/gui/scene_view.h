@@ -2,6 +2,7 @@
 /// \file The 3D view of the remote scene: OpenSceneGraph rendered in a QOpenGLWidget
 /// (compatibility profile, embedded graphics window, default FBO set in every paintGL).
 #include <QElapsedTimer>
+#include <QOpenGLFramebufferObject>
 #include <QOpenGLWidget>
 #include <cstdint>
 #include <memory>
@@ -44,8 +45,9 @@ class SceneView : public QOpenGLWidget {
   /// Frames rendered since construction, and the mean fps over the last second.
   std::int64_t frames() const { return frames_; }
   double fps() const { return fps_; }
-  /// Renders the view now and returns it as `height` x `width` x 3 RGB bytes (scaled to cover,
-  /// centre-cropped), for the episode's camera frames. GUI thread; costs one render.
+  /// Renders the view's camera now at `width` x `height` into an offscreen FBO and returns it as
+  /// height x width x 3 RGB bytes (top row first), for the episode's camera frames. GUI thread;
+  /// costs one render at that size.
   std::vector<std::uint8_t> capture_rgb(int width, int height);
   /// The record show_state() last displayed (for tests and the episode timeline).
   const TickRecord& shown() const { return shown_; }
@@ -92,6 +94,7 @@ class SceneView : public QOpenGLWidget {
   std::int64_t fps_frames_ = 0;
   double dpr_ = 1.0;
   TickRecord shown_{};
+  std::unique_ptr<QOpenGLFramebufferObject> capture_fbo_;  // camera frames (capture_rgb)
 };
 
 }  // namespace teleop::gui
