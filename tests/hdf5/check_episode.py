@@ -133,9 +133,12 @@ if a.images:
     if np.count_nonzero(it == act_ticks) < n - rep:
         fail("%d frames show their own row's tick, expected %d" % (np.count_nonzero(it == act_ticks), n - rep))
     mid = frames[n // 2].reshape(-1, 3).astype(np.int64)
-    colours = len(np.unique(mid[:, 0] * 65536 + mid[:, 1] * 256 + mid[:, 2]))
-    if colours < 50:
-        fail("images/view frame %d has %d colours: not a real render" % (n // 2, colours))
+    _, counts = np.unique(mid[:, 0] * 65536 + mid[:, 1] * 256 + mid[:, 2], return_counts=True)
+    colours = len(counts)
+    # A failed render is a solid colour; the ideal-point scene at 320x240 has ~40 colours.
+    if colours < 20 or counts.max() > 0.9 * len(mid):
+        fail("images/view frame %d has %d colours (the commonest covers %.0f%%): not a real "
+             "render" % (n // 2, colours, 100.0 * counts.max() / len(mid)))
     print("check_episode: images/view %s, %d repeated, frame %d has %d colours"
           % (img.shape, rep, n // 2, colours))
 print("check_episode: OK: %s: %d raw rows, %d ACT rows (dof %d), complete=%s"
