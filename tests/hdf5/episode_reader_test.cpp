@@ -4,6 +4,8 @@
 #include "teleop/recording/episode_reader.h"
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
@@ -242,4 +244,32 @@ TEST(EpisodeReader, BadFilesNameTheFileAndTheDataset) {
               std::string::npos)
         << e.what();
   }
+}
+
+TEST(EpisodeRecorder, KilledWithAFramePendingLeavesEqualLengths) {
+  // A child process records (flushing on every record) and dies without finish() right after an
+  // ACT row whose frame has not arrived: the file holds images and ACT rows of equal length.
+  const std::string path = tmp("killed_camera.h5");
+  const int w = 4, h = 3;
+  const pid_t pid = fork();
+  ASSERT_GE(pid, 0);
+  if (pid == 0) {
+    EpisodeInfo info = info_with_camera(w, h);
+    info.flush_interval_s = 0.0;
+    auto* rec = new EpisodeRecorder(path, info);  // never destroyed: the process dies
+    for (std::int64_t k = 0; k <= 60; ++k) {
+      rec->add(make(k));
+      if (k % 20 == 0 && k < 60) rec->add_frame(0, frame_of(w, h, 7).data(), k);
+    }
+    _exit(0);
+  }
+  int status = 0;
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  const EpisodeReader ep(path);
+  EXPECT_FALSE(ep.complete());
+  EXPECT_EQ(ep.size(), 60u);     // ticks 0..59: the last flush was before tick 60's row
+  EXPECT_EQ(ep.act_rows(), 3u);  // rows at 0, 20, 40
+  EXPECT_EQ(ep.frame("view", 2), frame_of(w, h, 7));
+  EXPECT_THROW(ep.frame("view", 3), teleop::ConfigError);
 }
