@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <exception>
 
+#include "episode_timeline.h"
 #include "main_window.h"
+#include "recording_control.h"
 #include "teleop/host/scenario_paths.h"
 #include "teleop_gui.h"
 
@@ -54,7 +56,18 @@ extern "C" int teleop_gui_main(int argc, char** argv) {
   const QCommandLineOption set(QStringLiteral("set"),
                                QStringLiteral("Override a scenario key. Repeatable."),
                                QStringLiteral("KEY=VALUE"));
-  cli.addOptions({scenario, plugin_path, screenshot, run_for, seed, duration, set});
+  const QCommandLineOption episode(QStringLiteral("episode"),
+                                   QStringLiteral("Open an HDF5 episode in the timeline."),
+                                   QStringLiteral("FILE.h5"));
+  const QCommandLineOption at(QStringLiteral("at"),
+                              QStringLiteral("With --episode: show the episode at this time (s)."),
+                              QStringLiteral("S"), QStringLiteral("0"));
+  const QCommandLineOption record(
+      QStringLiteral("record"),
+      QStringLiteral("Record an HDF5 episode from the start of the run (Record menu)."),
+      QStringLiteral("FILE.h5"));
+  cli.addOptions(
+      {scenario, plugin_path, screenshot, run_for, seed, duration, set, episode, at, record});
   // Options of headless mode only are accepted and ignored here.
   cli.addOption(QCommandLineOption(QStringLiteral("out"), QString(), QStringLiteral("V")));
   cli.addOption(QCommandLineOption(QStringLiteral("quiet")));
@@ -77,7 +90,27 @@ extern "C" int teleop_gui_main(int argc, char** argv) {
   }
   const bool loaded = cli.isSet(scenario) ? window.open_scenario(scenario_path, sets)
                                           : window.open_default_scenario(sets);
-  if (cli.isSet(screenshot)) {
+  if (cli.isSet(episode)) {
+    if (!window.open_episode(cli.value(episode))) {
+      std::fprintf(stderr, "teleop-console: %s\n", qPrintable(window.last_error()));
+      if (cli.isSet(screenshot)) return 2;
+    } else {
+      window.timeline()->set_index(
+          window.timeline()->episode()->index_at(cli.value(at).toDouble()));
+    }
+  }
+  if (cli.isSet(screenshot) && cli.isSet(episode)) {  // the episode as shown, no run
+    const QString file = cli.value(screenshot);
+    QTimer::singleShot(500, &window, [&window, file] {
+      const bool ok = window.grab().save(file, "PNG");
+      std::fprintf(stderr, "teleop-console: %s %s\n", ok ? "saved" : "could not save",
+                   qPrintable(file));
+      QApplication::exit(ok ? 0 : 1);
+    });
+  } else if (cli.isSet(record) && !cli.isSet(screenshot) && loaded) {
+    const QString rec = cli.value(record);
+    QTimer::singleShot(0, &window, [&window, rec] { window.start_recording(rec); });
+  } else if (cli.isSet(screenshot)) {
     if (!loaded) {
       std::fprintf(stderr, "teleop-console: no scenario loaded: %s\n",
                    qPrintable(window.last_error()));
@@ -85,9 +118,23 @@ extern "C" int teleop_gui_main(int argc, char** argv) {
     }
     const QString file = cli.value(screenshot);
     const double seconds = cli.value(run_for).toDouble();
-    QTimer::singleShot(300, &window, [&window] { window.start(); });
+    const QString rec = cli.value(record);
+    QTimer::singleShot(300, &window, [&window, rec] {
+      if (!rec.isEmpty()) window.start_recording(rec);
+      window.start();
+    });
     QTimer::singleShot(300 + static_cast<int>(seconds * 1000), &window, [&window, file] {
       window.pause();
+      if (window.recording()) {
+        const double capture_ms = window.recorder().mean_capture_ms();
+        window.stop_recording();
+        std::fprintf(stderr,
+                     "teleop-console: %s; frame capture %.2f ms mean; loop overruns %lld (max "
+                     "late %.2f ms)\n",
+                     qPrintable(window.last_recording_summary()), capture_ms,
+                     static_cast<long long>(window.runner().overruns()),
+                     window.runner().max_lateness_us() / 1000.0);
+      }
       QTimer::singleShot(150, &window, [&window, file] {
         const bool ok = window.grab().save(file, "PNG");
         std::fprintf(stderr, "teleop-console: %s %s\n", ok ? "saved" : "could not save",

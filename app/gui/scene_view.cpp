@@ -2,9 +2,12 @@
 
 #include <QDir>
 #include <QFileInfo>
+#include <QImage>
 #include <QMouseEvent>
+#include <QOpenGLFramebufferObject>
 #include <QWheelEvent>
 #include <cmath>
+#include <cstring>
 #include <osg/BlendFunc>
 #include <osg/Depth>
 #include <osg/Geode>
@@ -102,7 +105,13 @@ SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent) {
   fps_timer_.start();
 }
 
-SceneView::~SceneView() = default;
+SceneView::~SceneView() {
+  if (capture_fbo_) {  // the FBO belongs to this widget's context
+    makeCurrent();
+    capture_fbo_.reset();
+    doneCurrent();
+  }
+}
 
 void SceneView::build_static() {
   // Tool tip sphere (coloured by contact state) with a holder cylinder for the point tool.
@@ -230,6 +239,7 @@ void SceneView::add_record(const TickRecord& r) {
 }
 
 void SceneView::show_state(const TickRecord& r) {
+  shown_ = r;
   const osg::Vec3d tip = v3(r.p_ee);
   last_tip_ = tip;
   tool_->setMatrix(osg::Matrix::translate(tip));
@@ -322,6 +332,38 @@ void SceneView::paintGL() {
     fps_frames_ = 0;
     fps_timer_.restart();
   }
+}
+
+std::vector<std::uint8_t> SceneView::capture_rgb(int width, int height) {
+  std::vector<std::uint8_t> out(static_cast<size_t>(width) * height * 3, 0);
+  if (!viewer_ || !isValid()) return out;
+  // Render the same camera at the frame size into an FBO of its own: far fewer pixels than the
+  // widget (llvmpipe is fill-bound), and no scaling afterwards.
+  makeCurrent();
+  if (!capture_fbo_ || capture_fbo_->size() != QSize(width, height)) {
+    capture_fbo_ = std::make_unique<QOpenGLFramebufferObject>(
+        width, height, QOpenGLFramebufferObject::CombinedDepthStencil);
+  }
+  osg::Camera* cam = viewer_->getCamera();
+  const osg::ref_ptr<osg::Viewport> saved_vp = new osg::Viewport(*cam->getViewport());
+  const osg::Matrixd saved_proj = cam->getProjectionMatrix();
+  cam->setViewport(0, 0, width, height);
+  cam->setProjectionMatrixAsPerspective(40.0, static_cast<double>(width) / height, 0.01, 50.0);
+  capture_fbo_->bind();
+  window_->setDefaultFboId(capture_fbo_->handle());
+  viewer_->frame();
+  const QImage img = capture_fbo_->toImage().convertToFormat(QImage::Format_RGB888);
+  capture_fbo_->release();
+  cam->setViewport(saved_vp.get());
+  cam->setProjectionMatrix(saved_proj);
+  window_->setDefaultFboId(defaultFramebufferObject());
+  doneCurrent();
+  if (img.width() != width || img.height() != height) return out;
+  for (int y = 0; y < height; ++y) {
+    std::memcpy(out.data() + static_cast<size_t>(y) * width * 3, img.constScanLine(y),
+                static_cast<size_t>(width) * 3);
+  }
+  return out;
 }
 
 namespace {

@@ -2,7 +2,9 @@
 /// \file The 3D view of the remote scene: OpenSceneGraph rendered in a QOpenGLWidget
 /// (compatibility profile, embedded graphics window, default FBO set in every paintGL).
 #include <QElapsedTimer>
+#include <QOpenGLFramebufferObject>
 #include <QOpenGLWidget>
+#include <cstdint>
 #include <memory>
 #include <osg/Geometry>
 #include <osg/Material>
@@ -10,6 +12,7 @@
 #include <osg/ref_ptr>
 #include <osgViewer/GraphicsWindow>
 #include <osgViewer/Viewer>
+#include <vector>
 
 #include "teleop/engine/scenario.h"
 #include "teleop/engine/tick_record.h"
@@ -42,6 +45,14 @@ class SceneView : public QOpenGLWidget {
   /// Frames rendered since construction, and the mean fps over the last second.
   std::int64_t frames() const { return frames_; }
   double fps() const { return fps_; }
+  /// Renders the view's camera now at `width` x `height` into an offscreen FBO and returns it as
+  /// height x width x 3 RGB bytes (top row first), for the episode's camera frames. GUI thread;
+  /// costs one render at that size.
+  std::vector<std::uint8_t> capture_rgb(int width, int height);
+  /// The record show_state() last displayed (for tests and the episode timeline).
+  const TickRecord& shown() const { return shown_; }
+  /// Points in the chalk trace.
+  size_t trace_size() const { return trace_points_->size(); }
   /// Non-empty when the URDF or a mesh failed to load (the view then draws the point tool).
   QString load_error() const { return load_error_; }
 
@@ -82,6 +93,8 @@ class SceneView : public QOpenGLWidget {
   QElapsedTimer fps_timer_;
   std::int64_t fps_frames_ = 0;
   double dpr_ = 1.0;
+  TickRecord shown_{};
+  std::unique_ptr<QOpenGLFramebufferObject> capture_fbo_;  // camera frames (capture_rgb)
 };
 
 }  // namespace teleop::gui
