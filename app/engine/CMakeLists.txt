@@ -5,6 +5,9 @@ add_library(teleop_engine STATIC
   src/scenario_loader.cpp
   src/scenario_writer.cpp
   src/session.cpp
+  src/remote_link.cpp
+  src/remote_endpoint.cpp
+  src/local_link.cpp
   src/metrics.cpp
   src/handwriting.cpp
   src/run_writer.cpp

@@ -197,6 +197,10 @@ int print_parameter_reference(const QStringList& plugin_dirs) {
   print_table("`contact:`", "Contact-state classification.", ContactClassifier::param_table());
   print_table("`safety:`", "Safety limits.", safety_param_table());
   print_table("`metrics:`", "Reference figures for MD and delta-f_max.", metrics_param_table());
+  print_table("`transport:`",
+              "Master <-> remote link: transport, channel emulation, link supervision, DDS "
+              "(docs/network.md).",
+              transport_param_table());
   for (const auto* e : registry.entries()) {
     print_table("`" + std::string(to_string(e->info.kind)) + ": { plugin: " + e->info.id + " }`",
                 e->info.description + " (version " + e->info.version + ")", e->info.params);
@@ -267,6 +271,16 @@ int run_headless(const HeadlessOptions& opt) {
                   wall > 0 ? sim / wall : 0.0, m.mean_force_N, m.peak_force_N, m.md_N,
                   m.delta_fmax_N, m.saturation_activations,
                   qPrintable(QFileInfo(out_dir).absoluteFilePath()));
+      const LinkStats ls = session.link().stats();
+      if (std::string(session.link().name()) != "local" ||
+          ls.to_remote_lost + ls.to_master_lost > 0)
+        std::printf(
+            "link       %s: %lld commands sent, %lld feedback samples received, "
+            "lost %lld / %lld (to remote / to master), %lld bad packets\n",
+            session.link().name(), static_cast<long long>(ls.to_remote_sent),
+            static_cast<long long>(ls.to_master_sent), static_cast<long long>(ls.to_remote_lost),
+            static_cast<long long>(ls.to_master_lost),
+            static_cast<long long>(ls.bad_packets + session.link_bad_packets()));
     }
     return session.outcome() == Outcome::kSuccess ? 0 : 1;
   } catch (const ScenarioError& e) {

@@ -15,7 +15,11 @@ extern "C" void on_signal(int) { g_interrupted.store(true); }
 
 template <typename Sink>
 void loop(Session& session, Sink&& sink) {
-  FreeRunPacer pacer;
+  FreeRunPacer free_run;
+  RealTimePacer real_time(session.scenario().rate_hz);
+  // A networked remote runs in real time, so the master must too; local runs go flat out.
+  const bool networked = std::string(session.link().name()) != "local";
+  Pacer& pacer = networked ? static_cast<Pacer&>(real_time) : free_run;
   TickRecord rec;
   while (!session.finished()) {
     if (g_interrupted.load(std::memory_order_relaxed)) {

@@ -7,6 +7,8 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "teleop/engine/remote_link.h"
+
 namespace fs = std::filesystem;
 
 namespace teleop {
@@ -54,7 +56,7 @@ const char* event_name(std::uint32_t kind) {
     case kEventEngaged: return "engaged";
     case kEventSaturationOn: return "saturation_on";
     case kEventInvalidSample: return "invalid_device_sample";
-    default: return "event";
+    default: return link_event_name(kind) ? link_event_name(kind) : "event";
   }
 }
 
@@ -64,6 +66,8 @@ const char* event_action(std::uint32_t kind) {
     case kEventChalkBroken: return "run ended";
     case kEventWorkspaceLimit: return "command clamped";
     case kEventSaturationOn: return "reference saturated";
+    case kEventLinkStale: return "zero force rendered, remote holds its reference";
+    case kEventLinkStop: return "controlled stop, re-engage to resume";
     default: return "none";
   }
 }

@@ -11,6 +11,7 @@
 #include "teleop/core/contact_classifier.h"
 #include "teleop/core/mapping.h"
 #include "teleop/core/tremor_filter.h"
+#include "teleop/engine/remote_link.h"
 #include "teleop/engine/scenario.h"
 
 namespace fs = std::filesystem;
@@ -265,8 +266,8 @@ Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
                const BlockRegistry& reg) {
   if (!root.IsMap()) fail(src, root, "", "expected a map of scenario sections");
   static const std::vector<std::string> kSections = {
-      "name", "description", "duration", "rate_hz", "seed", "device", "mapping", "filter",
-      "controller", "feedback", "remote", "contact", "safety", "metrics"};
+      "name",       "description", "duration", "rate_hz", "seed",   "device",  "mapping",  "filter",
+      "controller", "feedback",    "remote",   "contact", "safety", "metrics", "transport"};
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();
     if (std::find(kSections.begin(), kSections.end(), k) == kSections.end()) {
@@ -301,6 +302,14 @@ Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
   s.contact = read_fixed(src, root, "contact", ContactClassifier::param_table(), base_dir);
   s.safety = read_fixed(src, root, "safety", safety_param_table(), base_dir);
   s.metrics = read_fixed(src, root, "metrics", metrics_param_table(), base_dir);
+  s.transport = read_fixed(src, root, "transport", transport_param_table(), base_dir);
+  if (const auto ids = transport_ids();
+      std::find(ids.begin(), ids.end(), s.transport.text("plugin")) == ids.end()) {
+    std::string list;
+    for (const auto& id : ids) list += (list.empty() ? "" : ", ") + id;
+    fail(src, child(child(root, "transport"), "plugin"), "transport.plugin",
+         "unknown transport '" + s.transport.text("plugin") + "' (available here: " + list + ")");
+  }
   try {
     StylusMapping::configure(s.mapping);
     ContactClassifier::configure(s.contact, s.rate_hz);

@@ -85,6 +85,7 @@ std::string to_yaml(const Scenario& s) {
   out << YAML::Key << "contact" << YAML::Value << section_node(s.contact);
   out << YAML::Key << "safety" << YAML::Value << section_node(s.safety);
   out << YAML::Key << "metrics" << YAML::Value << section_node(s.metrics);
+  out << YAML::Key << "transport" << YAML::Value << section_node(s.transport);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "teleop/engine/local_link.h"
+
 namespace teleop {
 
 const char* to_string(Outcome o) noexcept {
@@ -70,7 +72,21 @@ Session::Session(const Scenario& scenario, const BlockRegistry& registry,
   mc.axis = scenario.metrics.text("axis")[0] - 'x';
   metrics_ = MetricsAccumulator(mc);
 
-  remote_->initial_state(remote_state_);
+  // The master <-> remote link: in-process by default, or a registered transport (dds).
+  link_sup_ = SupervisionParams::from(scenario.transport, scenario.rate_hz);
+  const std::string& transport = scenario.transport.text("plugin");
+  if (transport == "local") {
+    endpoint_ = std::make_unique<RemoteEndpoint>(*controller_, *remote_, force_limit_, link_sup_);
+    link_ = std::make_unique<LocalLink>(
+        *endpoint_, channel_params(scenario.transport, scenario.rate_hz, true),
+        channel_params(scenario.transport, scenario.rate_hz, false), scenario.seed);
+  } else if (const LinkFactoryFn* make = find_link_factory(transport)) {
+    link_ = (*make)(scenario);
+  } else {
+    throw ScenarioError(scenario.source_file, 0, 0, "transport.plugin",
+                        "transport '" + transport + "' is not available in this program");
+  }
+  link_->initial_state(remote_state_);
   mapping_s_ = StylusMapping::make_state(remote_state_.ee);
   controller_->reset(remote_state_.ee);
   ctrl_out_.p_d = ctrl_out_.p_c = remote_state_.ee.p;
@@ -109,13 +125,14 @@ void Session::tick(TickRecord& out) noexcept {
   }
 
   // 2. Haptic controller: 1:1 mapping and tremor filters.
-  StylusMapping::Inputs min{last_sample_.stylus, last_sample_.engaged, remote_state_.ee};
+  StylusMapping::Inputs min{last_sample_.stylus, last_sample_.engaged && !link_block_,
+                            remote_state_.ee};
   StylusMapping::Outputs mout;
   StylusMapping::step(mapping_p_, mapping_s_, min, mout);
   if (mout.just_engaged) {
     TremorFilter::reset(pos_filter_s_);
     OrientationFilter::reset(rot_filter_s_);
-    controller_->reset(remote_state_.ee);
+    ++engage_epoch_;  // the remote re-aligns its controller on the new epoch
     feedback_->reset();
     events |= kEventEngaged;
     record_event(kEventEngaged, 0.0);
@@ -124,39 +141,52 @@ void Session::tick(TickRecord& out) noexcept {
   // control around a fixed reference (compliant hold) and the force is still measured.
   const Vec3 p_h = TremorFilter::step(filter_p_, pos_filter_s_, mout.target.p);
   const Quat q_h = OrientationFilter::step(filter_p_, rot_filter_s_, mout.target.q);
-  // 3. Interaction controller, on the sensor reading taken at the start of this tick.
-  ControllerInputs cin{p_h, q_h, remote_state_.sensor, remote_state_.ee.q};
-  controller_->step(cin, ctrl_out_);
-  const int activations = ctrl_out_.activations;
+  // 3.-5. Remote side, through the link (remote_endpoint.cpp): interaction controller on the
+  // sensor reading taken at the start of the tick, safety force check, remote robot step.
+  link_cmd_.seq = static_cast<std::uint64_t>(k) + 1;
+  link_cmd_.send_tick = k;
+  link_cmd_.p_h = p_h;
+  link_cmd_.q_h = q_h;
+  link_cmd_.engaged = mout.engaged;
+  link_cmd_.engage_epoch = engage_epoch_;
+  bool fresh = link_->exchange(k, link_cmd_, link_reply_);
+  if (fresh && !plausible(link_reply_)) {
+    fresh = false;
+    ++link_bad_;
+    events |= kEventLinkBadPacket;
+  }
+  supervise_link(fresh, events);
+  int activations = 0;
+  bool stop = false;
+  std::uint32_t remote_events = 0;
+  if (fresh) {
+    ctrl_out_ = link_reply_.ctrl;
+    remote_state_ = link_reply_.state;
+    activations = ctrl_out_.activations;
+    stop = link_reply_.safety_stop;
+    remote_events = remote_state_.events;
+  }
   if (activations > 0) {
     events |= kEventSaturationOn;
     record_event(kEventSaturationOn, ctrl_out_.force_base.norm());
   }
-
-  // 4. Safety: the raw sensed force, independent of the controller plugin.
-  const double sensed = remote_state_.sensor.force.norm();
-  const bool stop = !(sensed <= force_limit_);
   if (stop) {
     outcome_ = Outcome::kSafetyStop;
     events |= kEventSafetyStop;
-    record_event(kEventSafetyStop, sensed);
+    record_event(kEventSafetyStop, link_reply_.sensed_force);
   }
-
-  // 5. Remote robot.
-  RemoteCommand cmd{{ctrl_out_.p_c, ctrl_out_.q_c}, stop};
-  remote_->step(cmd, remote_state_);
-  const std::uint32_t fresh = remote_state_.events & ~latched_remote_events_;
-  for (std::uint32_t bit = 1; bit != 0 && bit <= fresh; bit <<= 1)
-    if (fresh & bit) record_event(bit, remote_state_.normal_force);
-  latched_remote_events_ |= remote_state_.events;
-  events |= remote_state_.events;
-  if ((remote_state_.events & kEventChalkBroken) && outcome_ == Outcome::kRunning) {
+  const std::uint32_t fresh_events = remote_events & ~latched_remote_events_;
+  for (std::uint32_t bit = 1; bit != 0 && bit <= fresh_events; bit <<= 1)
+    if (fresh_events & bit) record_event(bit, remote_state_.normal_force);
+  latched_remote_events_ |= remote_events;
+  events |= remote_events;
+  if ((remote_events & kEventChalkBroken) && outcome_ == Outcome::kRunning) {
     outcome_ = Outcome::kChalkBroken;
   }
 
   // 6. Force feedback, then 7. write the device.
   FeedbackOutputs fout;
-  if (mout.engaged && !stop) {
+  if (mout.engaged && !stop && link_up_ && link_age_ <= link_sup_.stale_periods) {
     FeedbackInputs fin;
     fin.force_ee = ctrl_out_.force_ee;
     fin.q_e = remote_state_.ee.q;
@@ -197,6 +227,41 @@ void Session::tick(TickRecord& out) noexcept {
   out.m_ee = v3(remote_state_.sensor.torque);
   metrics_.add(out, activations);
   ++next_tick_;
+}
+
+// Master-side link supervision: stale samples => zero force (the feedback is skipped); more
+// than stop_misses => controlled stop (engaged forced off until the operator releases the
+// clutch and the link is back, so re-engaging re-aligns both sides); long outage =>
+// disconnected. Each event is logged once per outage.
+void Session::supervise_link(bool fresh, std::uint32_t& events) noexcept {
+  if (events & kEventLinkBadPacket) {
+    if (!(link_flags_ & kEventLinkBadPacket)) record_event(kEventLinkBadPacket, 0.0);
+    link_flags_ |= kEventLinkBadPacket;
+  }
+  const double age_s = clock_.time(link_age_ + 1);
+  if (fresh) {
+    if (link_flags_ & kEventLinkStale) {
+      events |= kEventLinkRestored;
+      record_event(kEventLinkRestored, clock_.time(link_age_));
+    }
+    link_age_ = 0;
+    link_flags_ = 0;
+    link_up_ = true;
+    if (link_block_ && !last_sample_.engaged) link_block_ = false;
+    return;
+  }
+  ++link_age_;
+  if (!link_up_) return;  // nothing received yet (a delayed channel): nothing to supervise
+  const auto raise = [&](std::uint32_t bit, bool cond) {
+    if (!cond || (link_flags_ & bit)) return;
+    link_flags_ |= bit;
+    events |= bit;
+    record_event(bit, age_s);
+  };
+  raise(kEventLinkStale, link_age_ > link_sup_.stale_periods);
+  if (link_age_ > link_sup_.stop_misses) link_block_ = true;
+  raise(kEventLinkStop, link_age_ > link_sup_.stop_misses);
+  raise(kEventLinkDisconnected, link_age_ > link_sup_.disconnect_ticks);
 }
 
 }  // namespace teleop

@@ -44,6 +44,7 @@ struct Scenario {
   std::uint64_t seed = 1;
   PluginSection device, controller, feedback, remote;
   ParamValues mapping, filter, contact, safety, metrics;
+  ParamValues transport;  ///< master <-> remote link (transport_param_table(), remote_link.h)
 };
 
 /// Parameter tables of the fixed (non-plugin) sections.

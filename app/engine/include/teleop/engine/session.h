@@ -16,6 +16,8 @@
 #include "teleop/core/tremor_filter.h"
 #include "teleop/engine/metrics.h"
 #include "teleop/engine/registry.h"
+#include "teleop/engine/remote_endpoint.h"
+#include "teleop/engine/remote_link.h"
 #include "teleop/engine/scenario.h"
 #include "teleop/engine/tick_record.h"
 
@@ -70,6 +72,13 @@ class Session {
   const SessionEventRecord& event(int i) const noexcept { return events_[static_cast<size_t>(i)]; }
   std::int64_t events_dropped() const noexcept { return events_dropped_; }
 
+  /// The master <-> remote link (transport `local` or a registered one such as `dds`).
+  const RemoteLink& link() const noexcept { return *link_; }
+  /// Remote packets the master dropped as non-finite or out of range.
+  std::int64_t link_bad_packets() const noexcept { return link_bad_; }
+  /// Ticks since the last fresh remote packet (0 when it arrived this tick).
+  std::int64_t link_age() const noexcept { return link_age_; }
+
  private:
   void record_event(std::uint32_t kind, double value) noexcept;
 
@@ -101,6 +110,20 @@ class Session {
   std::int64_t events_dropped_ = 0;
   std::uint32_t latched_remote_events_ = 0;
   std::vector<IntendedStroke> intended_;
+
+  // Master <-> remote link (remote_link.h) and its supervision on the master side.
+  void supervise_link(bool fresh, std::uint32_t& events) noexcept;
+  std::unique_ptr<RemoteEndpoint> endpoint_;
+  std::unique_ptr<RemoteLink> link_;
+  SupervisionParams link_sup_;
+  MasterPacket link_cmd_;
+  RemotePacket link_reply_;
+  std::uint32_t engage_epoch_ = 0;
+  std::int64_t link_age_ = 0;
+  std::int64_t link_bad_ = 0;
+  std::uint32_t link_flags_ = 0;  ///< latched LinkEvent bits of the current outage
+  bool link_block_ = false;       ///< after a controlled stop: engaged input forced off
+  bool link_up_ = false;          ///< a remote packet arrived at least once
 };
 
 }  // namespace teleop

@@ -1,0 +1,66 @@
+#pragma once
+/// \file The remote side of the split loop: the interaction (admittance) controller, the safety
+/// force check and the remote robot, stepped once per remote tick on the newest master packet.
+/// Used in-process by the local link and by the `--role remote` server. step() is noexcept and
+/// allocation-free.
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "teleop/engine/remote_link.h"
+
+namespace teleop {
+
+/// Link-supervision thresholds shared by both sides (scenario `transport.supervision.*`).
+struct SupervisionParams {
+  int stale_periods = 3;       ///< older than this many periods: zero force / hold the reference
+  int stop_misses = 20;        ///< more consecutive misses: controlled stop
+  int disconnect_ticks = 200;  ///< no fresh sample for longer: disconnected
+  /// Reads `transport.supervision.*` from the resolved transport section at `rate_hz`.
+  static SupervisionParams from(const ParamValues& transport, int rate_hz);
+};
+
+/// Controller + safety + robot, fed by master packets.
+class RemoteEndpoint {
+ public:
+  /// Borrows blocks owned elsewhere (the in-process Session).
+  RemoteEndpoint(Controller& controller, Remote& remote, double force_limit,
+                 const SupervisionParams& sup) noexcept;
+  /// Creates its own controller and remote from `scenario` (the remote server). Throws
+  /// ScenarioError naming the section when a factory rejects its parameters.
+  static std::unique_ptr<RemoteEndpoint> create(const Scenario& scenario,
+                                                const BlockRegistry& registry,
+                                                const std::string& resource_dir);
+  ~RemoteEndpoint();
+
+  /// The robot's state before the first step.
+  void initial_state(RemoteState& out) const noexcept { out = state_; }
+  /// One remote tick. `cmd` is the newest master packet that arrived this tick, or nullptr.
+  /// Non-finite or out-of-range packets are dropped (counted in bad_packets()).
+  void step(std::int64_t tick, const MasterPacket* cmd, RemotePacket& out) noexcept;
+
+  /// Master packets dropped as implausible.
+  std::int64_t bad_packets() const noexcept { return bad_; }
+  /// True while in controlled stop (until the master re-engages).
+  bool stopped() const noexcept { return stopped_; }
+  /// Ticks since the last accepted master packet.
+  std::int64_t age() const noexcept { return age_; }
+
+ private:
+  std::unique_ptr<Controller> own_controller_;
+  std::unique_ptr<Remote> own_remote_;
+  Controller* controller_;
+  Remote* remote_;
+  double force_limit_;
+  SupervisionParams sup_;
+  RemoteState state_;
+  ControllerOutputs ctrl_;
+  MasterPacket last_;
+  std::uint64_t seq_ = 0;
+  std::int64_t age_ = 0;
+  std::int64_t bad_ = 0;
+  bool have_master_ = false;
+  bool stopped_ = false;
+};
+
+}  // namespace teleop

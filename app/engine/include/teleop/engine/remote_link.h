@@ -1,0 +1,105 @@
+#pragma once
+/// \file The master <-> remote link, split where the paper splits the loop: the master station
+/// (device, mapping, tremor filters, force rendering) sends the desired pose; the remote
+/// (admittance controller with saturation, safety force check, robot) answers with what the
+/// feedback and the log need. `RemoteLink` is the transport-independent interface: `local`
+/// (in-process, `local_link.h`) and `dds` (app/net) implement it. Qt-free, DDS-free.
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "teleop/core/blocks.h"
+#include "teleop/core/param.h"
+
+namespace teleop {
+
+struct Scenario;
+class BlockRegistry;
+
+/// Master -> remote, once per master tick.
+struct MasterPacket {
+  std::uint64_t seq = 0;           ///< 1, 2, ... per sent packet
+  std::int64_t send_tick = 0;      ///< master tick at sending
+  std::int64_t send_time_ns = 0;   ///< sender's CLOCK_REALTIME (0 on the local transport)
+  Vec3 p_h = Vec3::Zero();         ///< filtered desired position, R_b
+  Quat q_h = Quat::Identity();     ///< filtered desired orientation, R_b
+  bool engaged = false;            ///< teleoperation engaged on the master
+  std::uint32_t engage_epoch = 0;  ///< +1 at every engagement: the remote re-aligns on a change
+};
+
+/// Remote -> master, once per remote tick.
+struct RemotePacket {
+  std::uint64_t seq = 0;                 ///< 1, 2, ... per sent packet
+  std::uint64_t master_seq = 0;          ///< seq of the newest master packet applied (0: none yet)
+  std::int64_t send_tick = 0;            ///< remote tick at sending
+  std::int64_t send_time_ns = 0;         ///< sender's CLOCK_REALTIME (0 on the local transport)
+  std::int64_t master_send_time_ns = 0;  ///< echo of that master packet's send time (round trip)
+  ControllerOutputs ctrl;                ///< controller outputs of this tick (activations included)
+  RemoteState state;                     ///< robot state after this tick's step
+  double sensed_force = 0.0;             ///< |F/T force| the safety check saw this tick (N)
+  bool safety_stop = false;              ///< the sensed force exceeded safety.force_limit
+  std::uint32_t status = 0;              ///< RemoteLinkStatus bits
+};
+
+/// Bits of RemotePacket::status.
+enum RemoteLinkStatus : std::uint32_t {
+  kRemoteHolding = 1u << 0,  ///< master samples stale: holding the last reference
+  kRemoteStopped = 1u << 1,  ///< controlled stop (too many misses): protective hold until re-engage
+};
+
+/// Link-level event bits of TickRecord::events and SessionEventRecord::kind (above the session
+/// bits of tick_record.h).
+enum LinkEvent : std::uint32_t {
+  kEventLinkStale = 1u << 26,         ///< no fresh remote sample for > 3 periods: zero force
+  kEventLinkStop = 1u << 27,          ///< > 20 consecutive misses: controlled stop
+  kEventLinkDisconnected = 1u << 28,  ///< no fresh sample for > 200 ms
+  kEventLinkRestored = 1u << 29,      ///< fresh samples again after a stale period
+  kEventLinkBadPacket = 1u << 30,     ///< a non-finite or out-of-range packet was dropped
+};
+/// "link_stale", ... for a LinkEvent bit; nullptr for any other bit.
+const char* link_event_name(std::uint32_t kind) noexcept;
+
+/// Counters a link keeps (both directions as seen from the master process).
+struct LinkStats {
+  std::int64_t to_remote_sent = 0, to_remote_lost = 0, to_remote_stale = 0;
+  std::int64_t to_master_sent = 0, to_master_lost = 0, to_master_stale = 0;
+  std::int64_t bad_packets = 0;  ///< dropped as non-finite or out of range (both sides)
+};
+
+/// The master's view of the link.
+class RemoteLink {
+ public:
+  virtual ~RemoteLink() = default;
+  /// The remote's state before its first step (mapping start offsets). May block (dds: waits
+  /// for the remote). Called once before the first exchange.
+  virtual void initial_state(RemoteState& out) = 0;
+  /// One master tick `tick`: sends `cmd`; if a remote packet newer than the last one arrived,
+  /// writes it to `reply` and returns true. noexcept, no allocation.
+  virtual bool exchange(std::int64_t tick, const MasterPacket& cmd,
+                        RemotePacket& reply) noexcept = 0;
+  /// Counters so far.
+  virtual LinkStats stats() const noexcept = 0;
+  /// "local", "dds".
+  virtual const char* name() const noexcept = 0;
+};
+
+/// Parameter table of the `transport:` scenario section (plugin, channel emulation, dds).
+ParamTable transport_param_table();
+
+/// Non-finite or out-of-range checks applied by the receiving side; false drops the packet.
+bool plausible(const MasterPacket& p) noexcept;
+bool plausible(const RemotePacket& p) noexcept;
+
+/// Creates a link for a scenario whose transport plugin is not `local` (registered by the
+/// library that implements it, e.g. app/net for `dds`).
+using LinkFactoryFn = std::function<std::unique_ptr<RemoteLink>(const Scenario&)>;
+/// Registers `factory` under `id` (call before creating a Session).
+void register_link_factory(const std::string& id, LinkFactoryFn factory);
+/// "local" followed by the registered ids.
+std::vector<std::string> transport_ids();
+/// The factory for `id`, or nullptr.
+const LinkFactoryFn* find_link_factory(const std::string& id);
+
+}  // namespace teleop

@@ -1,0 +1,123 @@
+// The remote side of the split loop: controller, safety force check, robot.
+#include "teleop/engine/remote_endpoint.h"
+
+#include <cmath>
+
+#include "teleop/engine/registry.h"
+#include "teleop/engine/scenario.h"
+
+namespace teleop {
+
+SupervisionParams SupervisionParams::from(const ParamValues& t, int rate_hz) {
+  SupervisionParams s;
+  s.stale_periods = static_cast<int>(t.integer("supervision.stale_periods"));
+  s.stop_misses = static_cast<int>(t.integer("supervision.stop_misses"));
+  s.disconnect_ticks =
+      static_cast<int>(std::lround(t.scalar("supervision.disconnect_ms") * rate_hz / 1000.0));
+  return s;
+}
+
+namespace {
+// Same as the Session's factory call; the server builds only the two remote-side blocks.
+template <typename Fn>
+auto create_block(const Scenario& sc, const BlockRegistry& reg, BlockKind kind,
+                  const PluginSection& sec, const BlockContext& ctx) {
+  const BlockRegistry::Entry* e = reg.find(kind, sec.plugin);
+  const std::string section = to_string(kind);
+  if (!e) {
+    throw ScenarioError(sc.source_file, 0, 0, section + ".plugin",
+                        "plugin '" + sec.plugin + "' is not available");
+  }
+  try {
+    auto block = std::get<Fn>(e->factory)(sec.values, ctx);
+    if (!block) throw ConfigError("the plugin returned no block");
+    return block;
+  } catch (const ConfigError& ex) {
+    throw ScenarioError(sc.source_file, 0, 0, section,
+                        "plugin '" + sec.plugin + "' rejected its parameters: " + ex.what());
+  }
+}
+}  // namespace
+
+RemoteEndpoint::RemoteEndpoint(Controller& controller, Remote& remote, double force_limit,
+                               const SupervisionParams& sup) noexcept
+    : controller_(&controller), remote_(&remote), force_limit_(force_limit), sup_(sup) {
+  remote_->initial_state(state_);
+  ctrl_.p_d = ctrl_.p_c = state_.ee.p;
+  ctrl_.q_c = state_.ee.q;
+  last_.p_h = state_.ee.p;
+  last_.q_h = state_.ee.q;
+}
+
+std::unique_ptr<RemoteEndpoint> RemoteEndpoint::create(const Scenario& sc,
+                                                       const BlockRegistry& registry,
+                                                       const std::string& resource_dir) {
+  BlockContext ctx;
+  ctx.rate_hz = sc.rate_hz;
+  ctx.seed = sc.seed;
+  ctx.scenario_dir = sc.base_dir;
+  ctx.duration_s = sc.duration;
+  ctx.resource_dir = resource_dir;
+  auto controller =
+      create_block<ControllerFactoryFn>(sc, registry, BlockKind::kController, sc.controller, ctx);
+  auto remote = create_block<RemoteFactoryFn>(sc, registry, BlockKind::kRemote, sc.remote, ctx);
+  RemoteState s0;
+  remote->initial_state(s0);
+  controller->reset(s0.ee);
+  auto ep = std::make_unique<RemoteEndpoint>(*controller, *remote, sc.safety.scalar("force_limit"),
+                                             SupervisionParams::from(sc.transport, sc.rate_hz));
+  ep->own_controller_ = std::move(controller);
+  ep->own_remote_ = std::move(remote);
+  return ep;
+}
+
+RemoteEndpoint::~RemoteEndpoint() = default;
+
+void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePacket& out) noexcept {
+  if (cmd && !plausible(*cmd)) {
+    ++bad_;
+    cmd = nullptr;
+  }
+  if (cmd) {
+    // A new engagement epoch re-aligns the controller on the measured pose (nothing jumps).
+    if (have_master_ ? cmd->engage_epoch != last_.engage_epoch : cmd->engage_epoch != 0) {
+      controller_->reset(state_.ee);
+      stopped_ = false;
+    }
+    last_ = *cmd;
+    have_master_ = true;
+    age_ = 0;
+  } else {
+    ++age_;
+  }
+  // Stale master samples: keep the last reference (the controller holds it compliantly).
+  if (have_master_ && age_ > sup_.stop_misses) stopped_ = true;
+  const bool holding = age_ > sup_.stale_periods;
+  if (stopped_) {
+    // Controlled stop: the reference and the controller follow the held pose, so that the
+    // command never drifts away from the robot and re-engaging starts from where it stands.
+    last_.p_h = state_.ee.p;
+    last_.q_h = state_.ee.q;
+    controller_->reset(state_.ee);
+  }
+
+  ControllerInputs cin{last_.p_h, last_.q_h, state_.sensor, state_.ee.q};
+  controller_->step(cin, ctrl_);
+  // Safety: the raw sensed force, independent of the controller plugin.
+  const double sensed = state_.sensor.force.norm();
+  const bool stop = !(sensed <= force_limit_);
+  RemoteCommand rc{{ctrl_.p_c, ctrl_.q_c}, stop || stopped_};
+  remote_->step(rc, state_);
+
+  out.seq = ++seq_;
+  out.master_seq = have_master_ ? last_.seq : 0;
+  out.send_tick = tick;
+  out.master_send_time_ns = last_.send_time_ns;
+  out.ctrl = ctrl_;
+  out.state = state_;
+  out.sensed_force = sensed;
+  out.safety_stop = stop;
+  out.status = (holding ? kRemoteHolding : 0u) | (stopped_ ? kRemoteStopped : 0u);
+}
+
+}  // namespace teleop

@@ -1,0 +1,85 @@
+#include "net_test_util.h"
+
+#include <algorithm>
+
+namespace teleop::test {
+
+namespace {
+class ClutchedDevice final : public Device {
+ public:
+  ClutchedDevice(StylusScript s, ClutchScript c, int rate)
+      : s_(std::move(s)), c_(std::move(c)), rate_(rate) {}
+  void read(std::int64_t tick, DeviceSample& out) noexcept override {
+    const double t = static_cast<double>(tick) / rate_;
+    out.stylus.p = s_(t);
+    out.stylus.q = Quat::Identity();
+    out.engaged = c_(t);
+    out.valid = true;
+  }
+  void write(const Vec3&) noexcept override {}
+  double force_limit() const noexcept override { return 3.3; }
+
+ private:
+  StylusScript s_;
+  ClutchScript c_;
+  int rate_;
+};
+}  // namespace
+
+BlockRegistry clutched_registry(StylusScript script, ClutchScript clutch) {
+  BlockRegistry r = builtin_registry(script);
+  BlockInfo info;
+  info.id = "clutched";
+  info.kind = BlockKind::kDevice;
+  info.version = "0";
+  r.add(info, DeviceFactoryFn([script, clutch](const ParamValues&, const BlockContext& c) {
+          return std::make_unique<ClutchedDevice>(script, clutch, c.rate_hz);
+        }));
+  return r;
+}
+
+NetRun run_yaml(const std::string& yaml, const BlockRegistry& reg,
+                const std::vector<std::string>& sets) {
+  const Scenario sc = load_scenario_text(yaml, "net.yaml", "/", sets, reg);
+  Session s(sc, reg);
+  NetRun r;
+  TickRecord rec;
+  while (!s.finished()) {
+    s.tick(rec);
+    r.records.push_back(rec);
+  }
+  for (int i = 0; i < s.event_count(); ++i) r.events.push_back(s.event(i));
+  r.outcome = s.outcome();
+  r.stats = s.link().stats();
+  return r;
+}
+
+std::vector<std::int64_t> event_ticks(const NetRun& r, std::uint32_t kind) {
+  std::vector<std::int64_t> out;
+  for (const auto& e : r.events)
+    if (e.kind == kind) out.push_back(e.tick);
+  return out;
+}
+
+const char* const kPressYaml = R"(
+duration: 6
+device: { plugin: scripted }
+controller:
+  plugin: admittance
+  mass: 2
+  damping: 80
+  stiffness: 500
+  saturation: { enabled: false, threshold: 12, env_stiffness: 2.0e4 }
+feedback: { plugin: virtual_spring_damper, stiffness: 150, damping: 2 }
+remote:
+  plugin: ideal_point
+  initial_position: [0, 0, 0.02]
+  wall: { point: [0, 0, 0], normal: [0, 0, 1], stiffness: 2.0e4 }
+)";
+
+Vec3 press_profile(double t) {
+  const double u = std::clamp((t - 0.5) / 3.0, 0.0, 1.0);
+  return Vec3(0, 0, -0.04 * u * u * (3 - 2 * u));
+}
+
+}  // namespace teleop::test

@@ -1,0 +1,191 @@
+// Link supervision: stale samples => zero force and a held reference; > 20 misses => controlled
+// stop; > 200 ms => disconnected; re-engaging re-aligns both sides; bad packets are dropped.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "net_test_util.h"
+#include "teleop/engine/local_link.h"
+
+namespace teleop {
+namespace {
+
+// A link that loses everything in both directions during [from, to) and corrupts the reply of
+// tick `corrupt` (non-finite force), around an in-process endpoint.
+struct OutagePlan {
+  std::int64_t from = -1, to = -1, corrupt = -1;
+  const BlockRegistry* registry = nullptr;
+};
+OutagePlan g_plan;
+
+class OutageLink final : public RemoteLink {
+ public:
+  explicit OutageLink(std::unique_ptr<RemoteEndpoint> ep) : ep_(std::move(ep)) {}
+  void initial_state(RemoteState& out) override { ep_->initial_state(out); }
+  bool exchange(std::int64_t tick, const MasterPacket& cmd, RemotePacket& reply) noexcept override {
+    const bool out = tick >= g_plan.from && tick < g_plan.to;
+    ep_->step(tick, out ? nullptr : &cmd, r_);
+    if (out) return false;
+    reply = r_;
+    if (tick == g_plan.corrupt) reply.ctrl.force_ee.x() = std::numeric_limits<double>::quiet_NaN();
+    return true;
+  }
+  LinkStats stats() const noexcept override { return {}; }
+  const char* name() const noexcept override { return "outage"; }
+
+ private:
+  std::unique_ptr<RemoteEndpoint> ep_;
+  RemotePacket r_;
+};
+
+void register_outage() {
+  register_link_factory("outage", [](const Scenario& sc) -> std::unique_ptr<RemoteLink> {
+    return std::make_unique<OutageLink>(RemoteEndpoint::create(sc, *g_plan.registry, ""));
+  });
+}
+
+const char* kClutchedYaml = R"(
+duration: 5
+device: { plugin: clutched }
+controller:
+  plugin: admittance
+  mass: 2
+  damping: 80
+  stiffness: 500
+  saturation: { enabled: false, threshold: 12, env_stiffness: 2.0e4 }
+feedback: { plugin: virtual_spring_damper, stiffness: 150, damping: 2 }
+remote:
+  plugin: ideal_point
+  initial_position: [0, 0, 0.02]
+  wall: { point: [0, 0, 0], normal: [0, 0, 1], stiffness: 2.0e4 }
+transport: { plugin: outage }
+)";
+
+double dist(const V3& a, const V3& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+                   (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+TEST(LinkSupervision, OutageZeroForceControlledStopDisconnectAndReEngageWithoutAJump) {
+  register_outage();
+  // In contact from ~2.5 s of the press; the operator releases the clutch at 3.5 s and
+  // re-engages at 3.8 s, with the stylus elsewhere than where the outage left it.
+  const BlockRegistry reg = test::clutched_registry(
+      [](double t) -> Vec3 {
+        const double u = std::clamp((t - 4.0) / 0.5, 0.0, 1.0);  // presses 20 mm more after 4 s
+        return test::press_profile(t) + Vec3(t > 3.6 ? 0.01 : 0.0, 0, -0.02 * u);
+      },
+      [](double t) { return !(t >= 3.5 && t < 3.8); });
+  g_plan = {2500, 3000, -1, &reg};
+  const auto r = test::run_yaml(kClutchedYaml, reg);
+  ASSERT_EQ(r.records.size(), 5000u);
+  EXPECT_EQ(r.outcome, Outcome::kSuccess);
+  EXPECT_EQ(test::event_ticks(r, kEventLinkStale), std::vector<std::int64_t>{2503});
+  EXPECT_EQ(test::event_ticks(r, kEventLinkStop), std::vector<std::int64_t>{2520});
+  EXPECT_EQ(test::event_ticks(r, kEventLinkDisconnected), std::vector<std::int64_t>{2700});
+  EXPECT_EQ(test::event_ticks(r, kEventLinkRestored), std::vector<std::int64_t>{3000});
+  EXPECT_EQ(test::event_ticks(r, kEventEngaged), (std::vector<std::int64_t>{0, 3800}));
+
+  // In contact before the outage, so force was being rendered.
+  EXPECT_GT(std::abs(r.records[2499].f_h[2]), 0.5);
+  // Zero force from the 4th missing period until re-engagement.
+  for (size_t k = 2503; k < 3800; ++k) ASSERT_EQ(r.records[k].f_h, (V3{0, 0, 0})) << k;
+  // Controlled stop: disengaged on the master from the 21st miss until the operator re-engages.
+  // (The 21st miss is detected after this tick's mapping step, so from the next tick.)
+  EXPECT_EQ(r.records[2520].engaged, 1);
+  for (size_t k = 2521; k < 3800; ++k) ASSERT_EQ(r.records[k].engaged, 0) << k;
+  // The remote stopped itself too: once the link is back it reports an unchanging pose.
+  for (size_t k = 3001; k < 3800; ++k) ASSERT_EQ(r.records[k].p_ee, r.records[3000].p_ee) << k;
+  // Re-engaging re-aligns: the command and the robot move continuously although the stylus
+  // moved 10 mm while disengaged.
+  for (size_t k = 3790; k < 3900; ++k) {
+    EXPECT_LT(dist(r.records[k].p_c, r.records[k - 1].p_c), 1e-4) << k;
+    EXPECT_LT(dist(r.records[k].p_ee, r.records[k - 1].p_ee), 1e-4) << k;
+  }
+  EXPECT_LT(dist(r.records[3800].p_h, r.records[3799].p_ee), 1e-9);
+  // ... and teleoperation works again: force is rendered after re-engaging.
+  EXPECT_GT(std::abs(r.records[4999].f_h[2]), 0.5);
+}
+
+TEST(LinkSupervision, ShortGapsRenderZeroForceButDoNotStop) {
+  register_outage();
+  const BlockRegistry reg =
+      test::clutched_registry(test::press_profile, [](double) { return true; });
+  g_plan = {3000, 3010, -1, &reg};  // 10 missing periods
+  const auto r = test::run_yaml(kClutchedYaml, reg);
+  EXPECT_EQ(test::event_ticks(r, kEventLinkStale), std::vector<std::int64_t>{3003});
+  EXPECT_TRUE(test::event_ticks(r, kEventLinkStop).empty());
+  EXPECT_EQ(test::event_ticks(r, kEventLinkRestored), std::vector<std::int64_t>{3010});
+  // Up to 3 periods the feedback still runs on the last remote sample.
+  EXPECT_NE(r.records[3002].f_h, (V3{0, 0, 0}));
+  EXPECT_EQ(r.records[3005].f_h, (V3{0, 0, 0}));
+  EXPECT_NE(r.records[3010].f_h, (V3{0, 0, 0}));
+  for (const auto& rec : r.records) ASSERT_EQ(rec.engaged, 1);
+}
+
+TEST(LinkSupervision, NonFiniteRemotePacketIsDroppedAndCounted) {
+  register_outage();
+  const BlockRegistry reg =
+      test::clutched_registry(test::press_profile, [](double) { return true; });
+  g_plan = {-1, -1, 1000, &reg};
+  const Scenario sc = load_scenario_text(kClutchedYaml, "n.yaml", "/", {}, reg);
+  Session s(sc, reg);
+  std::vector<TickRecord> recs;
+  TickRecord rec;
+  while (!s.finished()) {
+    s.tick(rec);
+    recs.push_back(rec);
+  }
+  EXPECT_EQ(s.link_bad_packets(), 1);
+  EXPECT_TRUE(recs[1000].events & kEventLinkBadPacket);
+  EXPECT_EQ(recs[1000].p_ee, recs[999].p_ee);  // the master kept the last good sample
+  for (const auto& x : recs) ASSERT_TRUE(std::isfinite(x.f_h[0]) && std::isfinite(x.f_e[0]));
+  int bad_events = 0;
+  for (int i = 0; i < s.event_count(); ++i) bad_events += s.event(i).kind == kEventLinkBadPacket;
+  EXPECT_EQ(bad_events, 1);
+}
+
+TEST(RemoteEndpoint, HoldsOnStaleStopsAfterMissesAndDropsBadPackets) {
+  const BlockRegistry reg = test::builtin_registry();
+  const Scenario sc = load_scenario_text(test::kPressYaml, "e.yaml", "/", {}, reg);
+  auto ep = RemoteEndpoint::create(sc, reg, "");
+  RemoteState s0;
+  ep->initial_state(s0);
+  MasterPacket m;
+  m.p_h = s0.ee.p + Vec3(0.01, 0, 0);
+  m.q_h = s0.ee.q;
+  m.engaged = true;
+  m.engage_epoch = 1;
+  RemotePacket out;
+  std::int64_t k = 0;
+  for (; k < 500; ++k) {
+    m.seq = static_cast<std::uint64_t>(k + 1);
+    ep->step(k, &m, out);
+  }
+  EXPECT_EQ(out.status, 0u);
+  EXPECT_EQ(out.master_seq, 500u);
+  EXPECT_NEAR(out.state.ee.p.x(), m.p_h.x(), 1e-4);  // tracked the 10 mm step
+  MasterPacket bad = m;
+  bad.p_h.y() = std::numeric_limits<double>::infinity();
+  ep->step(k++, &bad, out);
+  EXPECT_EQ(ep->bad_packets(), 1);
+  EXPECT_EQ(out.master_seq, 500u);
+  for (int i = 0; i < 3; ++i) ep->step(k++, nullptr, out);
+  EXPECT_EQ(out.status, static_cast<std::uint32_t>(kRemoteHolding));  // 4 missing periods
+  for (int i = 0; i < 17; ++i) ep->step(k++, nullptr, out);
+  EXPECT_EQ(out.status, static_cast<std::uint32_t>(kRemoteHolding | kRemoteStopped));
+  EXPECT_TRUE(std::isfinite(out.state.ee.p.y()));
+  // Fresh packets of the same engagement keep it stopped; a new engagement releases it.
+  m.seq = 600;
+  ep->step(k++, &m, out);
+  EXPECT_EQ(out.status, static_cast<std::uint32_t>(kRemoteStopped));
+  m.seq = 601;
+  m.engage_epoch = 2;
+  ep->step(k++, &m, out);
+  EXPECT_EQ(out.status, 0u);
+}
+
+}  // namespace
+}  // namespace teleop
