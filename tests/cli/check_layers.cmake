@@ -1,12 +1,12 @@
 # Layering rules, checked on the sources and on the built executable:
 #  - the core and the engine include no Qt and no Simbody headers;
-#  - only sim/ includes Simbody;
+#  - only sim/ includes Simbody; only app/net (and its tests) include Cyclone DDS;
 #  - the headless executable does not link any GUI library;
 #  - the batch report (REPORT_EXE, app/report) may use Qt Gui/Widgets but never the engine, the
 #    core, Simbody or OSG: it only reads files.
 file(GLOB_RECURSE core_files ${SRC}/app/core/*.h ${SRC}/app/core/*.cpp ${SRC}/app/engine/*.h ${SRC}/app/engine/*.cpp)
 foreach(f IN LISTS core_files)
-  file(STRINGS ${f} bad REGEX "#include *<(Q[A-Za-z]+|Simbody|SimTK|osg)")
+  file(STRINGS ${f} bad REGEX "#include *<(Q[A-Za-z]+|Simbody|SimTK|osg|dds/)")
   if(bad)
     message(FATAL_ERROR "${f} breaks the layering: ${bad}")
   endif()
@@ -16,6 +16,14 @@ foreach(f IN LISTS all_files)
   file(STRINGS ${f} bad REGEX "#include *[<\"](Simbody|SimTKcommon|SimTKmath|simbody/)")
   if(bad)
     message(FATAL_ERROR "${f} includes Simbody outside sim/: ${bad}")
+  endif()
+endforeach()
+foreach(f IN LISTS all_files)
+  if(NOT f MATCHES "/app/net/")
+    file(STRINGS ${f} bad REGEX "#include *[<\"]dds/")
+    if(bad)
+      message(FATAL_ERROR "${f} includes Cyclone DDS outside app/net: ${bad}")
+    endif()
   endif()
 endforeach()
 execute_process(COMMAND readelf -d ${EXE} OUTPUT_VARIABLE dyn RESULT_VARIABLE rc)

@@ -1,0 +1,245 @@
+// Participant, topics, QoS and message conversions of the DDS transport.
+#include "dds_common.h"
+
+#include <time.h>
+
+#include <stdexcept>
+
+#include "teleop/net/dds.h"
+
+namespace teleop::net {
+
+std::string topic_name(const ParamValues& t, const std::string& name) {
+  return "rt/" + t.text("dds.namespace") + "/" + name;
+}
+
+std::string cyclone_config(const ParamValues& t) {
+  const std::string iface = t.text("dds.interface");
+  std::string xml = "<CycloneDDS><Domain Id=\"any\"><General>";
+  if (!iface.empty()) xml += "<Interfaces><NetworkInterface name=\"" + iface + "\"/></Interfaces>";
+  // Loopback: unicast discovery to this host only (multicast on lo is unreliable on Linux).
+  if (iface == "lo") xml += "<AllowMulticast>false</AllowMulticast>";
+  xml +=
+      "</General><Discovery><ParticipantIndex>auto</ParticipantIndex>"
+      "<MaxAutoParticipantIndex>60</MaxAutoParticipantIndex><Peers>";
+  if (iface == "lo") xml += "<Peer address=\"127.0.0.1\"/>";
+  std::string peers = t.text("dds.peers");
+  for (size_t start = 0; start < peers.size();) {
+    size_t comma = peers.find(',', start);
+    if (comma == std::string::npos) comma = peers.size();
+    const std::string p = peers.substr(start, comma - start);
+    if (!p.empty()) xml += "<Peer address=\"" + p + "\"/>";
+    start = comma + 1;
+  }
+  xml += "</Peers></Discovery></Domain></CycloneDDS>";
+  return xml;
+}
+
+namespace {
+dds_entity_t check(dds_entity_t e, const std::string& what, int domain) {
+  if (e < 0) {
+    throw std::runtime_error("DDS (domain " + std::to_string(domain) + "): " + what + ": " +
+                             dds_strretcode(e));
+  }
+  return e;
+}
+
+// ROS 2's default profile: RELIABLE, VOLATILE, KEEP_LAST 10. With keep-last history a reliable
+// writer never blocks the loop. Readers keep 200 samples (200 ms at 1 kHz), so a stalled tick
+// on a loaded machine delays samples instead of overwriting them; each tick takes them all.
+dds_qos_t* link_qos(int depth = 10) {
+  dds_qos_t* q = dds_create_qos();
+  dds_qset_reliability(q, DDS_RELIABILITY_RELIABLE, DDS_MSECS(10));
+  dds_qset_durability(q, DDS_DURABILITY_VOLATILE);
+  dds_qset_history(q, DDS_HISTORY_KEEP_LAST, depth);
+  return q;
+}
+}  // namespace
+
+DdsParticipant::DdsParticipant(const ParamValues& t)
+    : ns(t.text("dds.namespace")), domain(static_cast<int>(t.integer("dds.domain"))) {
+  const std::string xml = cyclone_config(t);
+  const dds_entity_t d = dds_create_domain(static_cast<dds_domainid_t>(domain), xml.c_str());
+  // A domain created earlier in this process (another link, a test) is reused as it is.
+  if (d < 0 && d != DDS_RETCODE_PRECONDITION_NOT_MET) check(d, "creating the domain", domain);
+  participant = check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr),
+                      "creating the participant", domain);
+  dds_qos_t* pq = dds_create_qos();
+  const std::string partition = t.text("dds.partition");
+  if (!partition.empty()) dds_qset_partition1(pq, partition.c_str());
+  publisher = check(dds_create_publisher(participant, pq, nullptr), "publisher", domain);
+  subscriber = check(dds_create_subscriber(participant, pq, nullptr), "subscriber", domain);
+  dds_delete_qos(pq);
+  dds_qos_t* q = link_qos();
+  const auto topic = [&](const dds_topic_descriptor_t* desc, const char* name) {
+    return check(dds_create_topic(participant, desc, topic_name(t, name).c_str(), q, nullptr),
+                 std::string("topic ") + topic_name(t, name), domain);
+  };
+  command = topic(&teleop_msgs_msg_dds__MasterCommand__desc, "command");
+  feedback = topic(&teleop_msgs_msg_dds__RemoteFeedback__desc, "feedback");
+  desired_pose = topic(&geometry_msgs_msg_dds__PoseStamped__desc, "desired_pose");
+  wrench = topic(&geometry_msgs_msg_dds__WrenchStamped__desc, "wrench");
+  commanded_pose = topic(&geometry_msgs_msg_dds__PoseStamped__desc, "commanded_pose");
+  dds_delete_qos(q);
+}
+
+DdsParticipant::~DdsParticipant() {
+  if (participant > 0) dds_delete(participant);
+}
+
+dds_entity_t DdsParticipant::writer(dds_entity_t topic) const {
+  dds_qos_t* q = link_qos();
+  const dds_entity_t w = dds_create_writer(publisher, topic, q, nullptr);
+  dds_delete_qos(q);
+  return check(w, "creating a writer", domain);
+}
+
+dds_entity_t DdsParticipant::reader(dds_entity_t topic) const {
+  dds_qos_t* q = link_qos(kReaderDepth);
+  const dds_entity_t r = dds_create_reader(subscriber, topic, q, nullptr);
+  dds_delete_qos(q);
+  return check(r, "creating a reader", domain);
+}
+
+std::int64_t realtime_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_REALTIME, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000LL + ts.tv_nsec;
+}
+
+builtin_interfaces_msg_dds__Time_ to_time(std::int64_t ns) noexcept {
+  builtin_interfaces_msg_dds__Time_ t;
+  t.sec = static_cast<std::int32_t>(ns / 1000000000LL);
+  t.nanosec = static_cast<std::uint32_t>(ns % 1000000000LL);
+  return t;
+}
+
+namespace {
+char kBase[] = "base";  // robot base frame R_b
+char kTool[] = "tool";  // end-effector / sensor frame R_e
+
+void put(const Vec3& v, geometry_msgs_msg_dds__Vector3_& m) {
+  m.x = v.x(), m.y = v.y(), m.z = v.z();
+}
+void put(const Vec3& v, geometry_msgs_msg_dds__Point_& m) { m.x = v.x(), m.y = v.y(), m.z = v.z(); }
+Vec3 get(const geometry_msgs_msg_dds__Vector3_& m) { return {m.x, m.y, m.z}; }
+Vec3 get(const geometry_msgs_msg_dds__Point_& m) { return {m.x, m.y, m.z}; }
+void put(const Vec3& p, const Quat& q, geometry_msgs_msg_dds__Pose_& m) {
+  put(p, m.position);
+  m.orientation.x = q.x(), m.orientation.y = q.y(), m.orientation.z = q.z(),
+  m.orientation.w = q.w();
+}
+void get(const geometry_msgs_msg_dds__Pose_& m, Vec3& p, Quat& q) {
+  p = get(m.position);
+  q = Quat(m.orientation.w, m.orientation.x, m.orientation.y, m.orientation.z);
+}
+}  // namespace
+
+void to_msg(const MasterPacket& p, CommandMsg& m) noexcept {
+  m.desired.header.stamp = to_time(p.send_time_ns);
+  m.desired.header.frame_id = kBase;
+  put(p.p_h, p.q_h, m.desired.pose);
+  m.seq = p.seq;
+  m.send_tick = p.send_tick;
+  m.send_time_ns = p.send_time_ns;
+  m.engage_epoch = p.engage_epoch;
+  m.engaged = p.engaged;
+}
+
+void from_msg(const CommandMsg& m, MasterPacket& p) noexcept {
+  get(m.desired.pose, p.p_h, p.q_h);
+  p.seq = m.seq;
+  p.send_tick = m.send_tick;
+  p.send_time_ns = m.send_time_ns;
+  p.engage_epoch = m.engage_epoch;
+  p.engaged = m.engaged;
+}
+
+void to_msg(const RemotePacket& p, FeedbackMsg& m) noexcept {
+  const ControllerOutputs& c = p.ctrl;
+  const RemoteState& s = p.state;
+  m.header.stamp = to_time(p.send_time_ns);
+  m.header.frame_id = kBase;
+  m.seq = p.seq;
+  m.master_seq = p.master_seq;
+  m.send_tick = p.send_tick;
+  m.master_send_time_ns = p.master_send_time_ns;
+  put(s.ee.p, s.ee.q, m.measured);
+  put(c.p_c, c.q_c, m.commanded);
+  put(c.p_d, m.reference);
+  put(s.sensor.force, m.sensor.force);
+  put(s.sensor.torque, m.sensor.torque);
+  put(c.force_ee, m.force_ee);
+  put(c.force_base, m.force_base);
+  put(c.error_ee, m.motion_error);
+  put(c.error_rate_ee, m.motion_error_rate);
+  put(s.tip_surface, m.tip_surface);
+  put(s.contact_force_base, m.contact_force_base);
+  put(s.tip_position, m.tip_position);
+  m.normal_force = s.normal_force;
+  m.sensed_force = p.sensed_force;
+  for (int i = 0; i < 3; ++i) m.saturated[i] = c.saturated[static_cast<size_t>(i)];
+  m.activations = c.activations;
+  m.events = s.events;
+  m.status = p.status;
+  m.safety_stop = p.safety_stop;
+  m.in_contact = s.in_contact;
+  for (int i = 0; i < RemoteState::kMaxJoints; ++i)
+    m.joints[i] = s.joint_positions[static_cast<size_t>(i)];
+  m.joint_count = s.joint_count;
+}
+
+void from_msg(const FeedbackMsg& m, RemotePacket& p) noexcept {
+  ControllerOutputs& c = p.ctrl;
+  RemoteState& s = p.state;
+  p.send_time_ns =
+      static_cast<std::int64_t>(m.header.stamp.sec) * 1000000000LL + m.header.stamp.nanosec;
+  p.seq = m.seq;
+  p.master_seq = m.master_seq;
+  p.send_tick = m.send_tick;
+  p.master_send_time_ns = m.master_send_time_ns;
+  get(m.measured, s.ee.p, s.ee.q);
+  get(m.commanded, c.p_c, c.q_c);
+  c.p_d = get(m.reference);
+  s.sensor.force = get(m.sensor.force);
+  s.sensor.torque = get(m.sensor.torque);
+  c.force_ee = get(m.force_ee);
+  c.force_base = get(m.force_base);
+  c.error_ee = get(m.motion_error);
+  c.error_rate_ee = get(m.motion_error_rate);
+  s.tip_surface = get(m.tip_surface);
+  s.contact_force_base = get(m.contact_force_base);
+  s.tip_position = get(m.tip_position);
+  s.normal_force = m.normal_force;
+  p.sensed_force = m.sensed_force;
+  for (int i = 0; i < 3; ++i) c.saturated[static_cast<size_t>(i)] = m.saturated[i];
+  c.activations = m.activations;
+  s.events = m.events;
+  p.status = m.status;
+  p.safety_stop = m.safety_stop;
+  s.in_contact = m.in_contact;
+  for (int i = 0; i < RemoteState::kMaxJoints; ++i)
+    s.joint_positions[static_cast<size_t>(i)] = m.joints[i];
+  s.joint_count = m.joint_count;
+}
+
+void desired_pose_msg(const MasterPacket& p, PoseStampedMsg& m) noexcept {
+  m.header.stamp = to_time(p.send_time_ns);
+  m.header.frame_id = kBase;
+  put(p.p_h, p.q_h, m.pose);
+}
+
+void wrench_msg(const RemotePacket& p, WrenchStampedMsg& m) noexcept {
+  m.header.stamp = to_time(p.send_time_ns);
+  m.header.frame_id = kTool;
+  put(p.ctrl.force_ee, m.wrench.force);
+  put(p.state.sensor.torque, m.wrench.torque);
+}
+
+void commanded_pose_msg(const RemotePacket& p, PoseStampedMsg& m) noexcept {
+  m.header.stamp = to_time(p.send_time_ns);
+  m.header.frame_id = kBase;
+  put(p.ctrl.p_c, p.ctrl.q_c, m.pose);
+}
+
+}  // namespace teleop::net

@@ -1,0 +1,34 @@
+# Master <-> remote link: channel emulation, the local transport, link supervision (Qt-free).
+add_executable(net_tests
+  ${PROJECT_SOURCE_DIR}/tests/engine/builtin_registry.cpp
+  net_test_util.cpp
+  channel_test.cpp
+  local_link_test.cpp
+  supervision_test.cpp)
+target_link_libraries(net_tests PRIVATE
+  teleop_engine teleop_replay teleop_ideal_point teleop_admittance
+  teleop_feedback_measured_cosh teleop_feedback_virtual_spring_damper teleop_feedback_none
+  teleop_test_support GTest::gtest_main)
+target_include_directories(net_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/engine)
+target_compile_definitions(net_tests PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(net_tests TEST_PREFIX "net." DISCOVERY_TIMEOUT 60)
+
+# Two processes over Cyclone DDS on loopback (unique domain and namespace per run).
+if(TARGET teleop-remote)
+  add_executable(net_ros_reader ros_reader.cpp)
+  target_link_libraries(net_ros_reader PRIVATE teleop_net_types)
+  foreach(mode normal kill)
+    add_test(NAME net.dds_two_process_${mode}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_two_process.sh $<TARGET_FILE_DIR:teleop-console>
+                     ${PROJECT_SOURCE_DIR}/resources/scenarios/ideal-wall-demo.yaml
+                     ${CMAKE_CURRENT_BINARY_DIR}/dds_${mode} ${mode})
+    set_tests_properties(net.dds_two_process_${mode} PROPERTIES LABELS net TIMEOUT 60
+                         RESOURCE_LOCK cpu_realtime)
+  endforeach()
+endif()
+if(TARGET teleop-remote)
+  # Round-trip benchmark (docs/benchmarks.md); built, not run by ctest.
+  add_executable(net_rtt_bench rtt_bench.cpp)
+  target_include_directories(net_rtt_bench PRIVATE ${PROJECT_SOURCE_DIR}/app/net/src)
+  target_link_libraries(net_rtt_bench PRIVATE teleop_net teleop_net_types)
+endif()
