@@ -13,8 +13,10 @@ target_include_directories(net_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/engine)
 target_compile_definitions(net_tests PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(net_tests TEST_PREFIX "net." DISCOVERY_TIMEOUT 60)
 
-# Two processes over Cyclone DDS on loopback (unique domain and namespace per run).
-if(TARGET teleop-remote)
+# Two processes over Cyclone DDS on loopback (unique domain and namespace per run). Real-time
+# loops under a sanitizer's slowdown measure the sanitizer, not the link: registered only in
+# plain builds (net_tests above runs everywhere).
+if(TARGET teleop-remote AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   add_executable(net_ros_reader ros_reader.cpp)
   target_link_libraries(net_ros_reader PRIVATE teleop_net_types)
   foreach(mode normal kill)

@@ -62,6 +62,7 @@ DdsParticipant::DdsParticipant(const ParamValues& t)
   const dds_entity_t d = dds_create_domain(static_cast<dds_domainid_t>(domain), xml.c_str());
   // A domain created earlier in this process (another link, a test) is reused as it is.
   if (d < 0 && d != DDS_RETCODE_PRECONDITION_NOT_MET) check(d, "creating the domain", domain);
+  if (d > 0) own_domain = d;
   participant = check(dds_create_participant(static_cast<dds_domainid_t>(domain), nullptr, nullptr),
                       "creating the participant", domain);
   dds_qos_t* pq = dds_create_qos();
@@ -85,6 +86,7 @@ DdsParticipant::DdsParticipant(const ParamValues& t)
 
 DdsParticipant::~DdsParticipant() {
   if (participant > 0) dds_delete(participant);
+  if (own_domain > 0) dds_delete(own_domain);
 }
 
 dds_entity_t DdsParticipant::writer(dds_entity_t topic) const {

@@ -35,6 +35,7 @@ struct DdsParticipant {
   dds_entity_t publisher = 0, subscriber = 0;
   dds_entity_t command = 0, feedback = 0;                         // teleop_msgs, control path
   dds_entity_t desired_pose = 0, wrench = 0, commanded_pose = 0;  // geometry_msgs mirrors
+  dds_entity_t own_domain = 0;  // the domain, when this participant created it
   std::string ns;
   int domain = 0;
 };
