@@ -90,7 +90,8 @@ int main(int argc, char** argv) {
   const std::int64_t ticks = static_cast<std::int64_t>(seconds * 1000);
   std::vector<double> rtt_us;
   rtt_us.reserve(static_cast<size_t>(ticks));
-  std::int64_t lost = 0;
+  std::int64_t lost = 0, late_arrivals = 0;
+  std::vector<double> late_us;
   MasterPacket p;
   CommandMsg cmd{};
   for (std::int64_t k = 0; k < ticks; ++k) {
@@ -115,18 +116,27 @@ int main(int argc, char** argv) {
         if (f->master_seq == p.seq) {
           rtt_us.push_back(static_cast<double>(now - f->master_send_time_ns) * 1e-3);
           got = true;
+        } else {
+          ++late_arrivals;  // the answer to an earlier tick, after its period
+          late_us.push_back(static_cast<double>(now - f->master_send_time_ns) * 1e-3);
         }
       }
       if (n > 0) dds_return_loan(r, samples, n);
     }
     if (!got) ++lost;
   }
+  // Every round trip, on time or late: the transport's latency distribution.
+  const size_t on_time = rtt_us.size();
+  rtt_us.insert(rtt_us.end(), late_us.begin(), late_us.end());
   std::sort(rtt_us.begin(), rtt_us.end());
   const auto q = [&](double f) {
     return rtt_us.empty() ? 0.0 : rtt_us[static_cast<size_t>(f * (rtt_us.size() - 1))];
   };
-  std::printf("round trips %zu, late or lost %lld, overruns %lld\n", rtt_us.size(),
-              static_cast<long long>(lost), static_cast<long long>(pacer.overruns()));
+  std::printf(
+      "sent %lld, answered within the period %zu, answered later %lld, never answered "
+      "%lld, loop overruns %lld\n",
+      static_cast<long long>(ticks), on_time, static_cast<long long>(late_arrivals),
+      static_cast<long long>(lost - late_arrivals), static_cast<long long>(pacer.overruns()));
   std::printf("rtt_us p50 %.1f p90 %.1f p99 %.1f max %.1f\n", q(0.5), q(0.9), q(0.99),
               rtt_us.empty() ? 0.0 : rtt_us.back());
   return 0;
