@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # Two processes on loopback over Cyclone DDS: teleop-remote serves the robot side, the headless
 # console is the master, at 1 kHz. Checks zero loss both ways, that a plain Cyclone reader using
-# the ROS 2 type names receives the rt/ topics, and (mode kill) that kill -9 of the remote is
-# detected by the master: link events, zero force from then on, a complete log.
-#   dds_two_process.sh BIN_DIR SCENARIO WORK_DIR [normal|kill]
+# the ROS 2 type names receives the rt/ topics, (mode kill) that kill -9 of the remote is
+# detected by the master: link events, zero force from then on, a complete log, and (mode
+# noremote) that a master without a remote fails with exit code 2 naming the topic and domain.
+#   dds_two_process.sh BIN_DIR SCENARIO WORK_DIR [normal|kill|noremote]
 set -euo pipefail
 bin=$1 scenario=$2 work=$3 mode=${4:-normal}
 rm -rf "$work" && mkdir -p "$work"
@@ -21,6 +22,20 @@ fail() {
   for p in ${remote_pid:-} ${reader_pid:-}; do kill -9 "$p" 2>/dev/null || true; done
   exit 1
 }
+
+if [ "$mode" = noremote ]; then
+  set +e
+  "$bin/teleop-console" --headless --scenario "$scenario" "${sets[@]}" --duration 1 \
+    --set transport.dds.connect_timeout=1 --out "$work/master" > "$work/master.out" 2>&1
+  rc=$?
+  set -e
+  cat "$work/master.out"
+  [ $rc -eq 2 ] || fail "exit code $rc, expected 2"
+  grep -q "no remote answered on rt/$ns/feedback (domain $domain)" "$work/master.out" ||
+    fail "the error does not name the topic and domain"
+  echo PASS
+  exit 0
+fi
 
 "$bin/teleop-remote" --scenario "$scenario" "${sets[@]}" --out "$work/remote" --seconds 20 \
   > "$work/remote.out" 2>&1 &

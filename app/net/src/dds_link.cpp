@@ -41,7 +41,7 @@ class DdsLink final : public RemoteLink {
     throw ScenarioError(sc_.source_file, 0, 0, "transport",
                         "no remote answered on " + topic_name(sc_.transport, "feedback") +
                             " (domain " + std::to_string(dds_.domain) + ") within " +
-                            std::to_string(timeout) + " s; is teleop-remote running?");
+                            format_double(timeout) + " s; is teleop-remote running?");
   }
 
   bool exchange(std::int64_t, const MasterPacket& cmd, RemotePacket& reply) noexcept override {
