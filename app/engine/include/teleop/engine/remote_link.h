@@ -61,7 +61,9 @@ enum LinkEvent : std::uint32_t {
 /// "link_stale", ... for a LinkEvent bit; nullptr for any other bit.
 const char* link_event_name(std::uint32_t kind) noexcept;
 
-/// Counters a link keeps (both directions as seen from the master process).
+/// Counters a link keeps (both directions as seen from the master process). Over dds the master
+/// cannot see the remote's side: `to_master_sent` counts feedback samples received, `*_lost`
+/// sequence gaps, and `to_remote_lost` stays 0 (teleop-remote reports and logs its own count).
 struct LinkStats {
   std::int64_t to_remote_sent = 0, to_remote_lost = 0, to_remote_stale = 0;
   std::int64_t to_master_sent = 0, to_master_lost = 0, to_master_stale = 0;
