@@ -5,6 +5,7 @@ add_library(teleop_engine STATIC
   src/scenario_loader.cpp
   src/scenario_writer.cpp
   src/session.cpp
+  src/fault_injection.cpp
   src/metrics.cpp
   src/handwriting.cpp
   src/run_writer.cpp

@@ -29,6 +29,7 @@
 
 #include "params_dock.h"
 #include "plot_dock.h"
+#include "safety_status.h"
 #include "scene_view.h"
 #include "teleop/core/types.h"
 #include "teleop/engine/session.h"
@@ -455,6 +456,8 @@ void MainWindow::drain() {
     plots_->add(r);
     scene_->add_record(r);
     if (r.events & kEventSafetyStop) safety_latched_ = true;
+    if (const QString m = safety_event_text(r.events, r.t); !m.isEmpty())  // safety events
+      statusBar()->showMessage(m, 8000);
     last_ = r;
     any = true;
   }

@@ -12,6 +12,7 @@
 #include "teleop/core/contact_classifier.h"
 #include "teleop/core/mapping.h"
 #include "teleop/core/tremor_filter.h"
+#include "teleop/engine/fault_injection.h"
 #include "teleop/engine/run_writer.h"
 #include "teleop/engine/scenario.h"
 #include "teleop/engine/session.h"
@@ -195,7 +196,9 @@ int print_parameter_reference(const QStringList& plugin_dirs) {
   print_table("`filter:`", "Moving-average tremor filter (position and Markley orientation).",
               TremorFilter::param_table());
   print_table("`contact:`", "Contact-state classification.", ContactClassifier::param_table());
-  print_table("`safety:`", "Safety limits.", safety_param_table());
+  print_table("`safety:`", "Safety supervisor limits (docs/safety.md).", safety_param_table());
+  print_table("`faults:`", "Fault injection for tests (docs/safety.md); every fault is off by default.",
+              faults_param_table());
   print_table("`metrics:`", "Reference figures for MD and delta-f_max.", metrics_param_table());
   for (const auto* e : registry.entries()) {
     print_table("`" + std::string(to_string(e->info.kind)) + ": { plugin: " + e->info.id + " }`",

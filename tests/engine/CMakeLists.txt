@@ -2,6 +2,7 @@ add_executable(engine_tests
   builtin_registry.cpp
   scenario_loader_test.cpp
   session_test.cpp
+  safety_session_test.cpp
   replay_csv_test.cpp
   run_writer_test.cpp
   fuzz_regression_test.cpp)

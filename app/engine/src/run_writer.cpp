@@ -54,12 +54,32 @@ const char* event_name(std::uint32_t kind) {
     case kEventEngaged: return "engaged";
     case kEventSaturationOn: return "saturation_on";
     case kEventInvalidSample: return "invalid_device_sample";
+    case kEventDeviceFault: return "device_fault";
+    case kEventCommandRejected: return "command_rejected";
+    case kEventPoseLimited: return "pose_limited";
+    case kEventForceLimited: return "force_limited";
+    case kEventSafetyReset: return "safety_reset";
+    case kEventFaultStart: return "fault_start";
+    case kEventFaultEnd: return "fault_end";
     default: return "event";
   }
 }
 
-const char* event_action(std::uint32_t kind) {
-  switch (kind) {
+// The specific check (safety events) or fault (fault events) of an event, "" when none.
+const char* event_detail(const SessionEventRecord& e) {
+  if (e.kind == kEventFaultStart || e.kind == kEventFaultEnd)
+    return e.detail < static_cast<int>(FaultKind::kCount) ? to_string(static_cast<FaultKind>(e.detail))
+                                                          : "?";
+  if (e.detail == 0 || e.detail >= static_cast<int>(SafetyCheck::kCount)) return "";
+  return to_string(static_cast<SafetyCheck>(e.detail));
+}
+
+const char* event_action(const SessionEventRecord& e) {
+  if (e.kind == kEventFaultStart) return "fault injected (value: duration, s)";
+  if (e.kind == kEventFaultEnd) return "injected fault ended";
+  if (e.detail != 0 && e.detail < static_cast<int>(SafetyCheck::kCount))
+    return safety_action(static_cast<SafetyCheck>(e.detail));
+  switch (e.kind) {
     case kEventSafetyStop: return "protective hold, run ended";
     case kEventChalkBroken: return "run ended";
     case kEventWorkspaceLimit: return "command clamped";
@@ -245,8 +265,8 @@ void RunWriter::finish(const Session& session, double wall_seconds) {
     const SessionEventRecord& e = session.event(i);
     events += "{\"t\": " + format_double(static_cast<double>(e.tick) * dt) + ", \"tick\": " +
               std::to_string(e.tick) + ", \"kind\": " + json_string(event_name(e.kind)) +
-              ", \"value\": " + format_double(e.value) + ", \"action\": " +
-              json_string(event_action(e.kind)) + "}\n";
+              ", \"check\": " + json_string(event_detail(e)) + ", \"value\": " +
+              format_double(e.value) + ", \"action\": " + json_string(event_action(e)) + "}\n";
   }
   if (session.events_dropped() > 0) {
     events += "{\"kind\": \"events_dropped\", \"value\": " +

@@ -10,7 +10,9 @@
 
 #include "teleop/core/contact_classifier.h"
 #include "teleop/core/mapping.h"
+#include "teleop/core/safety_supervisor.h"
 #include "teleop/core/tremor_filter.h"
+#include "teleop/engine/fault_injection.h"
 #include "teleop/engine/scenario.h"
 
 namespace fs = std::filesystem;
@@ -38,10 +40,7 @@ ParamTable run_param_table() {
   };
 }
 
-ParamTable safety_param_table() {
-  return {scalar_param("force_limit", "N", 150.0, 0.1, 1e4,
-                       "protective stop when the sensed force magnitude exceeds this")};
-}
+ParamTable safety_param_table() { return SafetySupervisor::param_table(); }
 
 ParamTable metrics_param_table() {
   return {
@@ -266,7 +265,7 @@ Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
   if (!root.IsMap()) fail(src, root, "", "expected a map of scenario sections");
   static const std::vector<std::string> kSections = {
       "name", "description", "duration", "rate_hz", "seed", "device", "mapping", "filter",
-      "controller", "feedback", "remote", "contact", "safety", "metrics"};
+      "controller", "feedback", "remote", "contact", "safety", "faults", "metrics"};
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();
     if (std::find(kSections.begin(), kSections.end(), k) == kSections.end()) {
@@ -300,10 +299,13 @@ Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
   s.filter = read_fixed(src, root, "filter", TremorFilter::param_table(), base_dir);
   s.contact = read_fixed(src, root, "contact", ContactClassifier::param_table(), base_dir);
   s.safety = read_fixed(src, root, "safety", safety_param_table(), base_dir);
+  s.faults = read_fixed(src, root, "faults", faults_param_table(), base_dir);
   s.metrics = read_fixed(src, root, "metrics", metrics_param_table(), base_dir);
   try {
     StylusMapping::configure(s.mapping);
     ContactClassifier::configure(s.contact, s.rate_hz);
+    SafetySupervisor::configure(s.safety, s.rate_hz);
+    FaultPlan::configure(s.faults, s.rate_hz);
   } catch (const ConfigError& e) {
     throw ScenarioError(src.file, 0, 0, "", e.what());
   }

@@ -84,6 +84,7 @@ std::string to_yaml(const Scenario& s) {
   out << YAML::Key << "remote" << YAML::Value << section_node(s.remote.values, s.remote.plugin);
   out << YAML::Key << "contact" << YAML::Value << section_node(s.contact);
   out << YAML::Key << "safety" << YAML::Value << section_node(s.safety);
+  out << YAML::Key << "faults" << YAML::Value << section_node(s.faults);
   out << YAML::Key << "metrics" << YAML::Value << section_node(s.metrics);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";

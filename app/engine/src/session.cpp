@@ -56,6 +56,11 @@ Session::Session(const Scenario& scenario, const BlockRegistry& registry,
   feedback_ =
       create<FeedbackFactoryFn>(scenario, registry, BlockKind::kFeedback, scenario.feedback, ctx);
   remote_ = create<RemoteFactoryFn>(scenario, registry, BlockKind::kRemote, scenario.remote, ctx);
+  faults_ = FaultPlan::configure(scenario.faults, scenario.rate_hz);
+  if (faults_.any()) {  // fault injection (tests): decorators around the real blocks
+    device_ = make_faulty_device(std::move(device_), faults_);
+    remote_ = make_faulty_remote(std::move(remote_), faults_);
+  }
   intended_ = device_->intended_strokes();
 
   mapping_p_ = StylusMapping::configure(scenario.mapping);
@@ -63,7 +68,11 @@ Session::Session(const Scenario& scenario, const BlockRegistry& registry,
   pos_filter_s_ = TremorFilter::make_state(filter_p_);
   rot_filter_s_ = OrientationFilter::make_state(filter_p_);
   contact_p_ = ContactClassifier::configure(scenario.contact, scenario.rate_hz);
-  force_limit_ = scenario.safety.scalar("force_limit");
+  try {
+    safety_p_ = SafetySupervisor::configure(scenario.safety, scenario.rate_hz);
+  } catch (const ConfigError& ex) {
+    throw ScenarioError(scenario.source_file, 0, 0, "safety", ex.what());
+  }
   MetricsConfig mc;
   mc.human_mean_N = scenario.metrics.scalar("human_mean_N");
   mc.human_peak_N = scenario.metrics.scalar("human_peak_N");
@@ -72,6 +81,7 @@ Session::Session(const Scenario& scenario, const BlockRegistry& registry,
 
   remote_->initial_state(remote_state_);
   mapping_s_ = StylusMapping::make_state(remote_state_.ee);
+  safety_s_ = SafetySupervisor::make_state(remote_state_.ee);
   controller_->reset(remote_state_.ee);
   ctrl_out_.p_d = ctrl_out_.p_c = remote_state_.ee.p;
   ctrl_out_.q_c = remote_state_.ee.q;
@@ -85,28 +95,86 @@ Outcome Session::outcome() const noexcept {
   return next_tick_ >= total_ticks_ ? Outcome::kSuccess : Outcome::kRunning;
 }
 
-void Session::record_event(std::uint32_t kind, double value) noexcept {
+void Session::record_event(std::uint32_t kind, double value, std::uint8_t detail) noexcept {
   if (event_count_ >= kMaxEvents) {
     ++events_dropped_;
     return;
   }
-  events_[static_cast<size_t>(event_count_++)] = {next_tick_, kind, value};
+  events_[static_cast<size_t>(event_count_++)] = {next_tick_, kind, value, detail};
+}
+
+namespace {
+std::uint32_t session_event_of(SafetyCheck c) noexcept {
+  switch (c) {
+    case SafetyCheck::kDeviceNonFinite:
+    case SafetyCheck::kDeviceStale:
+    case SafetyCheck::kDeviceRecovered: return kEventDeviceFault;
+    case SafetyCheck::kRemoteStale:
+    case SafetyCheck::kCommandNonFinite: return kEventCommandRejected;
+    case SafetyCheck::kWorkspace:
+    case SafetyCheck::kReferenceRate:
+    case SafetyCheck::kCommandRate: return kEventPoseLimited;
+    case SafetyCheck::kForceCap:
+    case SafetyCheck::kForceRate: return kEventForceLimited;
+    case SafetyCheck::kReset: return kEventSafetyReset;
+    default: return is_protective_stop(c) ? kEventSafetyStop : 0u;
+  }
+}
+}  // namespace
+
+std::uint32_t Session::drain_safety_events() noexcept {
+  std::uint32_t bits = 0;
+  for (int i = 0; i < safety_s_.event_count; ++i) {
+    const SafetySupervisor::Event& e = safety_s_.events[static_cast<size_t>(i)];
+    const std::uint32_t kind = session_event_of(e.check);
+    bits |= kind;
+    record_event(kind, e.value, static_cast<std::uint8_t>(e.check));
+  }
+  safety_s_.event_count = 0;
+  return bits;
+}
+
+std::uint32_t Session::record_fault_events(std::int64_t k) noexcept {
+  std::uint32_t bits = 0;
+  for (int i = 0; i < static_cast<int>(FaultKind::kCount); ++i) {
+    const auto f = static_cast<FaultKind>(i);
+    if (faults_.end(f) <= faults_.begin(f)) continue;
+    const auto d = static_cast<std::uint8_t>(i);
+    const double seconds = clock_.time(faults_.end(f) - faults_.begin(f));
+    if (k == faults_.begin(f)) {
+      record_event(kEventFaultStart, seconds, d);
+      bits |= kEventFaultStart;
+    }
+    if (k == faults_.end(f)) {
+      record_event(kEventFaultEnd, seconds, d);
+      bits |= kEventFaultEnd;
+    }
+  }
+  return bits;
+}
+
+void Session::reset_safety() noexcept {
+  SafetySupervisor::reset(safety_s_);
+  SafetySupervisor::reset_reference(safety_s_, remote_state_.ee);
+  controller_->reset(remote_state_.ee);
+  mapping_s_.engaged = false;  // the operator re-engages: the offsets are captured anew
+  if (outcome_ == Outcome::kSafetyStop) outcome_ = Outcome::kRunning;
+  drain_safety_events();
 }
 
 void Session::tick(TickRecord& out) noexcept {
   if (finished()) return;
   const std::int64_t k = next_tick_;
-  std::uint32_t events = 0;
+  std::uint32_t events = faults_.any() ? record_fault_events(k) : 0u;
+  SafetySupervisor::begin_tick(safety_s_);  // safety
 
-  // 1. Read the device. An invalid sample is replaced by the last valid one.
+  // 1. Read the device. The supervisor replaces a stale or non-finite sample by the last good
+  // one and opens the clutch while its device watchdog fault is latched.
   DeviceSample sample;
   device_->read(k, sample);
-  const bool finite = sample.stylus.p.allFinite() && sample.stylus.q.coeffs().allFinite();
-  if (sample.valid && finite) {
-    last_sample_ = sample;
-  } else {
-    events |= kEventInvalidSample;
-  }
+  bool sample_ok = false;
+  last_sample_ = SafetySupervisor::check_device(safety_p_, safety_s_, sample, sample_ok);  // safety
+  if (!sample_ok) events |= kEventInvalidSample;
 
   // 2. Haptic controller: 1:1 mapping and tremor filters.
   StylusMapping::Inputs min{last_sample_.stylus, last_sample_.engaged, remote_state_.ee};
@@ -117,33 +185,37 @@ void Session::tick(TickRecord& out) noexcept {
     OrientationFilter::reset(rot_filter_s_);
     controller_->reset(remote_state_.ee);
     feedback_->reset();
+    SafetySupervisor::reset_reference(safety_s_, remote_state_.ee);  // safety
     events |= kEventEngaged;
     record_event(kEventEngaged, 0.0);
   }
   // While disengaged the mapping holds its last target, so the robot stays under admittance
   // control around a fixed reference (compliant hold) and the force is still measured.
-  const Vec3 p_h = TremorFilter::step(filter_p_, pos_filter_s_, mout.target.p);
-  const Quat q_h = OrientationFilter::step(filter_p_, rot_filter_s_, mout.target.q);
-  // 3. Interaction controller, on the sensor reading taken at the start of this tick.
-  ControllerInputs cin{p_h, q_h, remote_state_.sensor, remote_state_.ee.q};
+  Vec3 p_h = TremorFilter::step(filter_p_, pos_filter_s_, mout.target.p);
+  Quat q_h = OrientationFilter::step(filter_p_, rot_filter_s_, mout.target.q);
+  SafetySupervisor::limit_reference(safety_p_, safety_s_, p_h, q_h);  // safety
+  // 3. Interaction controller, on the sensor reading taken at the start of this tick. The
+  // supervisor checks the reading first (F/T sanity, force limit; non-finite => last finite).
+  const Wrench sensor = SafetySupervisor::check_sensor(safety_p_, safety_s_, remote_state_.sensor);
+  ControllerInputs cin{p_h, q_h, sensor, remote_state_.ee.q};
   controller_->step(cin, ctrl_out_);
+  SafetySupervisor::check_bias(safety_p_, safety_s_, ctrl_out_.force_base,
+                               contact_s_.in_contact);  // safety
   const int activations = ctrl_out_.activations;
   if (activations > 0) {
     events |= kEventSaturationOn;
     record_event(kEventSaturationOn, ctrl_out_.force_base.norm());
   }
 
-  // 4. Safety: the raw sensed force, independent of the controller plugin.
-  const double sensed = remote_state_.sensor.force.norm();
-  const bool stop = !(sensed <= force_limit_);
-  if (stop) {
-    outcome_ = Outcome::kSafetyStop;
-    events |= kEventSafetyStop;
-    record_event(kEventSafetyStop, sensed);
-  }
+  // 4. Safety: the protective stop latched by the supervisor (force limit, F/T faults).
+  const bool stop = SafetySupervisor::hold(safety_s_);
+  if (stop && outcome_ == Outcome::kRunning) outcome_ = Outcome::kSafetyStop;
 
-  // 5. Remote robot.
-  RemoteCommand cmd{{ctrl_out_.p_c, ctrl_out_.q_c}, stop};
+  // 5. Remote robot. The supervisor rejects a non-finite command as a whole (last safe one
+  // held), clamps it into the workspace box and rate-limits it.
+  const Pose safe_cmd = SafetySupervisor::check_command(safety_p_, safety_s_, ctrl_out_.p_c,
+                                                        ctrl_out_.q_c, remote_state_.ee);
+  RemoteCommand cmd{safe_cmd, stop};
   remote_->step(cmd, remote_state_);
   const std::uint32_t fresh = remote_state_.events & ~latched_remote_events_;
   for (std::uint32_t bit = 1; bit != 0 && bit <= fresh; bit <<= 1)
@@ -166,9 +238,10 @@ void Session::tick(TickRecord& out) noexcept {
     fin.R_rb_to_hb = mapping_p_.R_hb_to_rb.transpose();
     fin.device_force_limit = device_->force_limit();
     feedback_->step(fin, fout);
-    if (!fout.force_device.allFinite()) fout.force_device.setZero();
   }
+  fout.force_device = SafetySupervisor::limit_force(safety_p_, safety_s_, fout.force_device);
   device_->write(fout.force_device);
+  events |= drain_safety_events();  // safety: this tick's events to the audit log
 
   const ContactState cs =
       ContactClassifier::step(contact_p_, contact_s_, ctrl_out_.force_base, ctrl_out_.saturated);

@@ -154,6 +154,9 @@ void HandOperator::step(const Vec3& f_ext) noexcept {
         if (stroke_ + 1 < n_strokes) {
           ++stroke_;
           enter(Phase::kTravel);
+        } else if (p_.writing.repeat) {
+          stroke_ = 0;
+          enter(Phase::kTravel);
         } else {
           enter(Phase::kDone);
         }

@@ -30,6 +30,8 @@ ParamTable operator_param_table() {
                    "Still time before engaging and starting to write"),
       scalar_param("dwell_time", "s", w.dwell_time, 0.0, 2.0,
                    "Pause after touchdown before the stroke starts"),
+      bool_param("repeat", w.repeat,
+                 "After the last stroke, write the text again over the first (soak runs)"),
       vec3_param("start", "m", w.start, -1.0, 1.0,
                  "Start stylus position in H_b; the text's baseline-left corner (x, y board "
                  "plane, z board normal towards the operator)"),
@@ -104,6 +106,7 @@ OperatorParams parse_operator_params(const ParamValues& values) {
   w.lift_height = values.scalar("lift_height");
   w.settle_time = values.scalar("settle_time");
   w.dwell_time = values.scalar("dwell_time");
+  w.repeat = values.flag("repeat");
   w.start = values.vec3("start");
   o.hand.mass = values.scalar("hand.mass");
   o.hand.damping = values.scalar("hand.damping");

@@ -43,12 +43,12 @@ struct Scenario {
   int rate_hz = 1000;
   std::uint64_t seed = 1;
   PluginSection device, controller, feedback, remote;
-  ParamValues mapping, filter, contact, safety, metrics;
+  ParamValues mapping, filter, contact, safety, faults, metrics;
 };
 
 /// Parameter tables of the fixed (non-plugin) sections.
 ParamTable run_param_table();      ///< top level: name, description, duration, rate_hz, seed
-ParamTable safety_param_table();   ///< safety: force_limit
+ParamTable safety_param_table();   ///< safety: the SafetySupervisor's table
 ParamTable metrics_param_table();  ///< metrics: human_mean_N, human_peak_N, axis
 
 /// Loads `path`, applies `overrides` ("key.path=value", value in YAML syntax), validates every

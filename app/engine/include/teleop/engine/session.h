@@ -13,7 +13,9 @@
 #include "teleop/core/contact_classifier.h"
 #include "teleop/core/mapping.h"
 #include "teleop/core/orientation_filter.h"
+#include "teleop/core/safety_supervisor.h"
 #include "teleop/core/tremor_filter.h"
+#include "teleop/engine/fault_injection.h"
 #include "teleop/engine/metrics.h"
 #include "teleop/engine/registry.h"
 #include "teleop/engine/scenario.h"
@@ -31,6 +33,8 @@ struct SessionEventRecord {
   std::int64_t tick = 0;
   std::uint32_t kind = 0;  ///< one RemoteEvent or SessionEvent bit
   double value = 0.0;      ///< e.g. the force that tripped a limit
+  /// For safety kinds the SafetyCheck, for fault kinds the FaultKind; 0 otherwise.
+  std::uint8_t detail = 0;
 };
 
 /// The blocks of one run and their wiring.
@@ -60,6 +64,13 @@ class Session {
   const Scenario& scenario() const noexcept { return scenario_; }
   /// The strokes the device's user intends to write (empty when the device does not know).
   const std::vector<IntendedStroke>& intended_strokes() const noexcept { return intended_; }
+  /// Clears a latched protective stop or device fault (an explicit operator action): the run
+  /// continues if its duration is not reached, the controller restarts at the measured pose and
+  /// the operator has to re-engage. Records a safety_reset event.
+  void reset_safety() noexcept;
+  /// The safety supervisor's parameters and state (faults latched, limits active).
+  const SafetySupervisor::Params& safety_params() const noexcept { return safety_p_; }
+  const SafetySupervisor::State& safety_state() const noexcept { return safety_s_; }
   /// The mapping's parameters and state (start offsets once engaged).
   const StylusMapping::Params& mapping_params() const noexcept { return mapping_p_; }
   const StylusMapping::State& mapping_state() const noexcept { return mapping_s_; }
@@ -71,7 +82,11 @@ class Session {
   std::int64_t events_dropped() const noexcept { return events_dropped_; }
 
  private:
-  void record_event(std::uint32_t kind, double value) noexcept;
+  void record_event(std::uint32_t kind, double value, std::uint8_t detail = 0) noexcept;
+  /// Moves the supervisor's events of this tick into the event buffer; returns their bits.
+  std::uint32_t drain_safety_events() noexcept;
+  /// Records the start and end of injected faults at tick `k`.
+  std::uint32_t record_fault_events(std::int64_t k) noexcept;
 
   Scenario scenario_;
   TickClock clock_;
@@ -86,7 +101,9 @@ class Session {
   OrientationFilter::State rot_filter_s_;
   ContactClassifier::Params contact_p_;
   ContactClassifier::State contact_s_;
-  double force_limit_ = 150.0;
+  SafetySupervisor::Params safety_p_;
+  SafetySupervisor::State safety_s_;
+  FaultPlan faults_;
   MetricsAccumulator metrics_;
 
   DeviceSample last_sample_;

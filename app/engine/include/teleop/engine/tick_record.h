@@ -38,10 +38,17 @@ struct TickRecord {
 
 /// Session-level bits of TickRecord::events (above the RemoteEvent bits).
 enum SessionEvent : std::uint32_t {
-  kEventSafetyStop = 1u << 16,      ///< sensed force above safety.force_limit
+  kEventSafetyStop = 1u << 16,      ///< protective stop latched (force limit or F/T fault)
   kEventEngaged = 1u << 17,         ///< teleoperation engaged this tick
   kEventSaturationOn = 1u << 18,    ///< a saturation activation started this tick
   kEventInvalidSample = 1u << 19,   ///< the device had no valid sample (held the last one)
+  kEventDeviceFault = 1u << 20,     ///< device sample rejected, watchdog fault or its recovery
+  kEventCommandRejected = 1u << 21, ///< non-finite controller command replaced by the last safe
+  kEventPoseLimited = 1u << 22,     ///< workspace clamp or reference/command rate limit began
+  kEventForceLimited = 1u << 23,    ///< rendered-force cap or force-rate limit began
+  kEventSafetyReset = 1u << 24,     ///< latched safety faults cleared by reset_safety()
+  kEventFaultStart = 1u << 25,      ///< an injected fault (faults: section) began
+  kEventFaultEnd = 1u << 26,        ///< an injected fault ended
 };
 
 }  // namespace teleop

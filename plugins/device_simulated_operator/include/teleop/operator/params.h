@@ -26,6 +26,7 @@ struct WritingParams {
   double lift_height = 0.005;              ///< pen lift above the felt surface between strokes (m)
   double settle_time = 0.3;                ///< still time before engaging and starting to write (s)
   double dwell_time = 0.08;                ///< pause after touchdown before the stroke starts (s)
+  bool repeat = false;                     ///< write the text again and again (soak runs)
   Vec3 start = Vec3(-0.045, -0.015, 0.0);  ///< start stylus position = text baseline-left (m)
 };
 
