@@ -1,5 +1,6 @@
 #include "teleop/engine/session.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace teleop {
@@ -73,6 +74,8 @@ Session::Session(const Scenario& scenario, const BlockRegistry& registry,
   } catch (const ConfigError& ex) {
     throw ScenarioError(scenario.source_file, 0, 0, "safety", ex.what());
   }
+  // The rendered-force cap holds the device's own peak force too, whatever the feedback does.
+  safety_p_.render_force_limit = std::min(safety_p_.render_force_limit, device_->force_limit());
   MetricsConfig mc;
   mc.human_mean_N = scenario.metrics.scalar("human_mean_N");
   mc.human_peak_N = scenario.metrics.scalar("human_peak_N");

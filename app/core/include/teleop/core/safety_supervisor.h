@@ -62,8 +62,8 @@ class SafetySupervisor {
     Vec3 workspace_max{1.5, 1.5, 1.5};     ///< m
     double max_speed = 1.0;                ///< m/s, reference and command position rate
     double max_angular_speed = 6.0;        ///< rad/s, reference and command orientation rate
-    double render_force_limit = 10.0;      ///< N, cap on the rendered device force
-    double render_force_rate = 2000.0;     ///< N/s, cap on the rendered force change
+    double render_force_limit = 40.0;      ///< N, cap on the rendered device force (and the device's)
+    double render_force_rate = 20000.0;    ///< N/s, cap on the rendered force change
     double ft_force_range = 500.0;         ///< N, per-axis F/T range (saturation)
     double ft_torque_range = 20.0;         ///< N m, per-axis F/T torque range
     int ft_frozen_ticks = 0;               ///< identical readings => frozen (0: off)
