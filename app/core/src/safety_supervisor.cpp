@@ -177,6 +177,11 @@ void latch_stop(SafetySupervisor::State& s, SafetyCheck c, double value) noexcep
   raise(s, c, value);
 }
 
+// Exact equality of the values (not memcmp: Pose has padding before the aligned quaternion).
+bool equal(const Pose& a, const Pose& b) noexcept {
+  return a.p == b.p && a.q.coeffs() == b.q.coeffs();
+}
+
 bool finite(const Pose& p) noexcept { return p.p.allFinite() && p.q.coeffs().allFinite(); }
 bool finite(const Wrench& w) noexcept { return w.force.allFinite() && w.torque.allFinite(); }
 
@@ -286,8 +291,8 @@ Pose SafetySupervisor::check_command(const Params& p, State& s, const Vec3& p_c,
                                      const Pose& measured) noexcept {
   // Remote watchdog: the measured pose repeats bit for bit although the last command asked for
   // another one (or it was already stale).
-  const bool same = std::memcmp(&measured, &s.last_measured, sizeof(Pose)) == 0;
-  const bool moved = std::memcmp(&s.last_cmd, &measured, sizeof(Pose)) != 0;
+  const bool same = equal(measured, s.last_measured);
+  const bool moved = !equal(s.last_cmd, measured);
   s.remote_stale = same && (moved || s.remote_stale > 0) ? s.remote_stale + 1 : 0;
   s.last_measured = measured;
   if (s.remote_stale >= p.remote_timeout && finite(measured)) {
@@ -314,8 +319,10 @@ Pose SafetySupervisor::check_command(const Params& p, State& s, const Vec3& p_c,
 Vec3 SafetySupervisor::limit_force(const Params& p, State& s, const Vec3& f) noexcept {
   Vec3 out = f;
   if (s.stopped || s.device_fault || !f.allFinite()) out.setZero();
+  // A relative tolerance of 1e-12: a feedback plugin that already clamped to the device limit
+  // may land an ulp above it, which is no reason to rescale (and log) the force.
   const double n = out.norm();
-  if (n > p.render_force_limit) {
+  if (n > p.render_force_limit * (1.0 + 1e-12)) {
     raise(s, SafetyCheck::kForceCap, n);
     out *= p.render_force_limit / n;
   }
