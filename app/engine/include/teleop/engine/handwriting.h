@@ -42,7 +42,12 @@ class HandwritingRecorder {
   /// Points kept at most (0.2 mm apart: 40 m of writing); later points are dropped.
   static constexpr size_t kMaxPoints = 200000;
 
-  HandwritingRecorder() { points_.reserve(kMaxPoints); }
+  /// Allocates the points and writes them once (resize, then clear keeps the capacity), so the
+  /// pages are resident from the start and a long run's memory does not grow as they fill.
+  HandwritingRecorder() {
+    points_.resize(kMaxPoints, Point{Vec3::Zero(), 0});
+    points_.clear();
+  }
   /// Adds the tick's tool tip when it writes (normal force above the trace threshold).
   void add(const TickRecord& r) noexcept;
   /// Scores the trace against `intent` with the mapping state captured at engagement.

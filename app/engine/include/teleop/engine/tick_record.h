@@ -48,7 +48,7 @@ enum SessionEvent : std::uint32_t {
   kEventForceLimited = 1u << 23,    ///< rendered-force cap or force-rate limit began
   kEventSafetyReset = 1u << 24,     ///< latched safety faults cleared by reset_safety()
   kEventFaultStart = 1u << 25,      ///< an injected fault (faults: section) began
-  kEventFaultEnd = 1u << 26,        ///< an injected fault ended
+  kEventFaultEnd = 1u << 31,        ///< an injected fault ended (26..30: main's link events)
 };
 
 }  // namespace teleop
