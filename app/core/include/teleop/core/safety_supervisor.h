@@ -62,14 +62,14 @@ class SafetySupervisor {
     Vec3 workspace_max{1.5, 1.5, 1.5};     ///< m
     double max_speed = 1.0;                ///< m/s, reference and command position rate
     double max_angular_speed = 6.0;        ///< rad/s, reference and command orientation rate
-    double render_force_limit = 40.0;      ///< N, cap on the rendered device force (and the device's)
-    double render_force_rate = 20000.0;    ///< N/s, cap on the rendered force change
-    double ft_force_range = 500.0;         ///< N, per-axis F/T range (saturation)
-    double ft_torque_range = 20.0;         ///< N m, per-axis F/T torque range
-    int ft_frozen_ticks = 0;               ///< identical readings => frozen (0: off)
-    double ft_bias_limit = 0.25;           ///< N, out-of-contact mean force (0: off)
-    double ft_bias_alpha = 0.001;          ///< per-tick weight of the out-of-contact mean
-    double dt = 0.001;                     ///< s, one tick
+    double render_force_limit = 40.0;    ///< N, cap on the rendered device force (and the device's)
+    double render_force_rate = 20000.0;  ///< N/s, cap on the rendered force change
+    double ft_force_range = 500.0;       ///< N, per-axis F/T range (saturation)
+    double ft_torque_range = 20.0;       ///< N m, per-axis F/T torque range
+    int ft_frozen_ticks = 0;             ///< identical readings => frozen (0: off)
+    double ft_bias_limit = 0.25;         ///< N, out-of-contact mean force (0: off)
+    double ft_bias_alpha = 0.001;        ///< per-tick weight of the out-of-contact mean
+    double dt = 0.001;                   ///< s, one tick
   };
 
   /// One event raised this tick.
