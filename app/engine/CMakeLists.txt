@@ -8,6 +8,7 @@ add_library(teleop_engine STATIC
   src/remote_link.cpp
   src/remote_endpoint.cpp
   src/local_link.cpp
+  src/fault_injection.cpp
   src/metrics.cpp
   src/handwriting.cpp
   src/run_writer.cpp

@@ -30,6 +30,7 @@
 #include "params_dock.h"
 #include "plot_dock.h"
 #include "recording_control.h"
+#include "safety_status.h"
 #include "scene_view.h"
 #include "teleop/core/types.h"
 #include "teleop/engine/session.h"
@@ -512,6 +513,8 @@ void MainWindow::drain() {
     scene_->add_record(r);
     recording_->add(r);  // after the trace: a camera frame shows the trace up to r
     if (r.events & kEventSafetyStop) safety_latched_ = true;
+    if (const QString m = safety_event_text(r.events, r.t); !m.isEmpty())  // safety events
+      statusBar()->showMessage(m, 8000);
     last_ = r;
     any = true;
   }

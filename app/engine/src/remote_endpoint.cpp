@@ -39,9 +39,15 @@ auto create_block(const Scenario& sc, const BlockRegistry& reg, BlockKind kind,
 }
 }  // namespace
 
-RemoteEndpoint::RemoteEndpoint(Controller& controller, Remote& remote, double force_limit,
+RemoteEndpoint::RemoteEndpoint(Controller& controller, Remote& remote,
+                               const SafetySupervisor::Params& safety,
+                               SafetySupervisor::State& safety_state,
                                const SupervisionParams& sup) noexcept
-    : controller_(&controller), remote_(&remote), force_limit_(force_limit), sup_(sup) {
+    : controller_(&controller),
+      remote_(&remote),
+      safety_p_(safety),
+      safety_s_(&safety_state),
+      sup_(sup) {
   remote_->initial_state(state_);
   ctrl_.p_d = ctrl_.p_c = state_.ee.p;
   ctrl_.q_c = state_.ee.q;
@@ -64,8 +70,16 @@ std::unique_ptr<RemoteEndpoint> RemoteEndpoint::create(const Scenario& sc,
   RemoteState s0;
   remote->initial_state(s0);
   controller->reset(s0.ee);
-  auto ep = std::make_unique<RemoteEndpoint>(*controller, *remote, sc.safety.scalar("force_limit"),
+  SafetySupervisor::Params safety;
+  try {
+    safety = SafetySupervisor::configure(sc.safety, sc.rate_hz);
+  } catch (const ConfigError& ex) {
+    throw ScenarioError(sc.source_file, 0, 0, "safety", ex.what());
+  }
+  auto own_safety = std::make_unique<SafetySupervisor::State>(SafetySupervisor::make_state(s0.ee));
+  auto ep = std::make_unique<RemoteEndpoint>(*controller, *remote, safety, *own_safety,
                                              SupervisionParams::from(sc.transport, sc.rate_hz));
+  ep->own_safety_ = std::move(own_safety);
   ep->own_controller_ = std::move(controller);
   ep->own_remote_ = std::move(remote);
   return ep;
@@ -74,6 +88,7 @@ std::unique_ptr<RemoteEndpoint> RemoteEndpoint::create(const Scenario& sc,
 RemoteEndpoint::~RemoteEndpoint() = default;
 
 void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePacket& out) noexcept {
+  if (own_safety_) SafetySupervisor::begin_tick(*safety_s_);  // in process, the Session does it
   if (cmd && !plausible(*cmd)) {
     ++bad_;
     cmd = nullptr;
@@ -101,12 +116,17 @@ void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePack
     controller_->reset(state_.ee);
   }
 
-  ControllerInputs cin{last_.p_h, last_.q_h, state_.sensor, state_.ee.q};
-  controller_->step(cin, ctrl_);
-  // Safety: the raw sensed force, independent of the controller plugin.
+  // Safety supervisor, remote side: the F/T reading is checked first (sanity, force limit;
+  // non-finite => last finite), then the command (non-finite => the last safe one as a whole,
+  // workspace box, rate limit). A latched protective stop holds the robot.
   const double sensed = state_.sensor.force.norm();
-  const bool stop = !(sensed <= force_limit_);
-  RemoteCommand rc{{ctrl_.p_c, ctrl_.q_c}, stop || stopped_};
+  const Wrench sensor = SafetySupervisor::check_sensor(safety_p_, *safety_s_, state_.sensor);
+  ControllerInputs cin{last_.p_h, last_.q_h, sensor, state_.ee.q};
+  controller_->step(cin, ctrl_);
+  const bool stop = SafetySupervisor::hold(*safety_s_);
+  const Pose safe_cmd =
+      SafetySupervisor::check_command(safety_p_, *safety_s_, ctrl_.p_c, ctrl_.q_c, state_.ee);
+  RemoteCommand rc{safe_cmd, stop || stopped_};
   remote_->step(rc, state_);
 
   out.seq = ++seq_;

@@ -1,6 +1,7 @@
 // The robot side over DDS: the remote endpoint stepped in real time on the newest master
 // command, publishing feedback and the ROS-typed mirrors. Logs go through an SPSC ring to a
 // writer thread (the loop never touches the disk).
+#include <array>
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
@@ -27,6 +28,8 @@ struct Row {
   std::int64_t master_lost = 0;
   std::int64_t bad = 0;
   double p_c[3] = {}, p_ee[3] = {}, f_e[3] = {};
+  int safety_count = 0;  ///< the remote-side safety supervisor's events of this tick
+  std::array<SafetySupervisor::Event, SafetySupervisor::State::kMaxEvents> safety{};
 };
 
 void put3(double* d, const Vec3& v) { d[0] = v.x(), d[1] = v.y(), d[2] = v.z(); }
@@ -59,6 +62,13 @@ class RemoteLogWriter {
     if ((r.status & kRemoteStopped) && !(last_status_ & kRemoteStopped)) event("controlled_stop");
     if (!(r.status & kRemoteHolding) && (last_status_ & kRemoteHolding)) event("master_fresh");
     if (r.bad > last_bad_) event("bad_packet");
+    for (int i = 0; i < r.safety_count; ++i) {  // the same fields as the master's events.jsonl
+      const SafetySupervisor::Event& e = r.safety[static_cast<size_t>(i)];
+      events_ << "{\"t\": " << static_cast<double>(r.tick) * dt_ << ", \"tick\": " << r.tick
+              << ", \"kind\": \"" << (is_protective_stop(e.check) ? "safety_stop" : "safety")
+              << "\", \"check\": \"" << to_string(e.check) << "\", \"action\": \""
+              << safety_action(e.check) << "\", \"value\": " << e.value << "}\n";
+    }
     last_status_ = r.status;
     last_seq_ = r.master_seq;
     last_bad_ = r.bad;
@@ -163,6 +173,8 @@ std::int64_t run_remote_server(const Scenario& sc, const BlockRegistry& registry
     put3(r.p_c, out.ctrl.p_c);
     put3(r.p_ee, out.state.ee.p);
     put3(r.f_e, out.ctrl.force_base);
+    r.safety_count = ep->safety_state().event_count;
+    r.safety = ep->safety_state().events;
     while (!ring->push(r)) std::this_thread::yield();  // only when the disk stalls
   }
   done.store(true, std::memory_order_release);

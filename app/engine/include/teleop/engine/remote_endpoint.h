@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "teleop/core/safety_supervisor.h"
 #include "teleop/engine/remote_link.h"
 
 namespace teleop {
@@ -23,9 +24,11 @@ struct SupervisionParams {
 /// Controller + safety + robot, fed by master packets.
 class RemoteEndpoint {
  public:
-  /// Borrows blocks owned elsewhere (the in-process Session).
-  RemoteEndpoint(Controller& controller, Remote& remote, double force_limit,
-                 const SupervisionParams& sup) noexcept;
+  /// Borrows blocks and the safety supervisor's state owned elsewhere (the in-process Session,
+  /// which calls SafetySupervisor::begin_tick and drains the events; the endpoint runs the
+  /// remote-side checks: F/T sanity, force limit, protective hold, command checks).
+  RemoteEndpoint(Controller& controller, Remote& remote, const SafetySupervisor::Params& safety,
+                 SafetySupervisor::State& safety_state, const SupervisionParams& sup) noexcept;
   /// Creates its own controller and remote from `scenario` (the remote server). Throws
   /// ScenarioError naming the section when a factory rejects its parameters.
   static std::unique_ptr<RemoteEndpoint> create(const Scenario& scenario,
@@ -43,6 +46,8 @@ class RemoteEndpoint {
   std::int64_t bad_packets() const noexcept { return bad_; }
   /// True while in controlled stop (until the master re-engages).
   bool stopped() const noexcept { return stopped_; }
+  /// The safety supervisor's state (the remote-side checks' latches and this tick's events).
+  const SafetySupervisor::State& safety_state() const noexcept { return *safety_s_; }
   /// Ticks since the last accepted master packet.
   std::int64_t age() const noexcept { return age_; }
 
@@ -51,7 +56,9 @@ class RemoteEndpoint {
   std::unique_ptr<Remote> own_remote_;
   Controller* controller_;
   Remote* remote_;
-  double force_limit_;
+  std::unique_ptr<SafetySupervisor::State> own_safety_;  ///< the server's own; else borrowed
+  SafetySupervisor::Params safety_p_;
+  SafetySupervisor::State* safety_s_;
   SupervisionParams sup_;
   RemoteState state_;
   ControllerOutputs ctrl_;

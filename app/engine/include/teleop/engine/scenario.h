@@ -43,13 +43,13 @@ struct Scenario {
   int rate_hz = 1000;
   std::uint64_t seed = 1;
   PluginSection device, controller, feedback, remote;
-  ParamValues mapping, filter, contact, safety, metrics;
+  ParamValues mapping, filter, contact, safety, faults, metrics;
   ParamValues transport;  ///< master <-> remote link (transport_param_table(), remote_link.h)
 };
 
 /// Parameter tables of the fixed (non-plugin) sections.
 ParamTable run_param_table();      ///< top level: name, description, duration, rate_hz, seed
-ParamTable safety_param_table();   ///< safety: force_limit
+ParamTable safety_param_table();   ///< safety: the SafetySupervisor's table
 ParamTable metrics_param_table();  ///< metrics: human_mean_N, human_peak_N, axis
 
 /// Loads `path`, applies `overrides` ("key.path=value", value in YAML syntax), validates every
