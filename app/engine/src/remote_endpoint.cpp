@@ -1,8 +1,9 @@
-// The remote side of the split loop: controller, safety force check, robot.
+// The remote side of the split loop: safety checks, controller, robot.
 #include "teleop/engine/remote_endpoint.h"
 
 #include <cmath>
 
+#include "create_block.h"
 #include "teleop/engine/registry.h"
 #include "teleop/engine/scenario.h"
 
@@ -16,28 +17,6 @@ SupervisionParams SupervisionParams::from(const ParamValues& t, int rate_hz) {
       static_cast<int>(std::lround(t.scalar("supervision.disconnect_ms") * rate_hz / 1000.0));
   return s;
 }
-
-namespace {
-// Same as the Session's factory call; the server builds only the two remote-side blocks.
-template <typename Fn>
-auto create_block(const Scenario& sc, const BlockRegistry& reg, BlockKind kind,
-                  const PluginSection& sec, const BlockContext& ctx) {
-  const BlockRegistry::Entry* e = reg.find(kind, sec.plugin);
-  const std::string section = to_string(kind);
-  if (!e) {
-    throw ScenarioError(sc.source_file, 0, 0, section + ".plugin",
-                        "plugin '" + sec.plugin + "' is not available");
-  }
-  try {
-    auto block = std::get<Fn>(e->factory)(sec.values, ctx);
-    if (!block) throw ConfigError("the plugin returned no block");
-    return block;
-  } catch (const ConfigError& ex) {
-    throw ScenarioError(sc.source_file, 0, 0, section,
-                        "plugin '" + sec.plugin + "' rejected its parameters: " + ex.what());
-  }
-}
-}  // namespace
 
 RemoteEndpoint::RemoteEndpoint(Controller& controller, Remote& remote,
                                const SafetySupervisor::Params& safety,
@@ -64,9 +43,10 @@ std::unique_ptr<RemoteEndpoint> RemoteEndpoint::create(const Scenario& sc,
   ctx.scenario_dir = sc.base_dir;
   ctx.duration_s = sc.duration;
   ctx.resource_dir = resource_dir;
-  auto controller =
-      create_block<ControllerFactoryFn>(sc, registry, BlockKind::kController, sc.controller, ctx);
-  auto remote = create_block<RemoteFactoryFn>(sc, registry, BlockKind::kRemote, sc.remote, ctx);
+  auto controller = detail::create_block<ControllerFactoryFn>(sc, registry, BlockKind::kController,
+                                                              sc.controller, ctx);
+  auto remote =
+      detail::create_block<RemoteFactoryFn>(sc, registry, BlockKind::kRemote, sc.remote, ctx);
   RemoteState s0;
   remote->initial_state(s0);
   controller->reset(s0.ee);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "create_block.h"
 #include "teleop/engine/local_link.h"
 
 namespace teleop {
@@ -25,25 +26,6 @@ const char* to_string(Outcome o) noexcept {
 
 namespace {
 
-template <typename Fn>
-auto create(const Scenario& sc, const BlockRegistry& reg, BlockKind kind, const PluginSection& sec,
-            const BlockContext& ctx) {
-  const BlockRegistry::Entry* e = reg.find(kind, sec.plugin);
-  const std::string section = to_string(kind);
-  if (!e) {
-    throw ScenarioError(sc.source_file, 0, 0, section + ".plugin",
-                        "plugin '" + sec.plugin + "' is not available");
-  }
-  try {
-    auto block = std::get<Fn>(e->factory)(sec.values, ctx);
-    if (!block) throw ConfigError("the plugin returned no block");
-    return block;
-  } catch (const ConfigError& ex) {
-    throw ScenarioError(sc.source_file, 0, 0, section,
-                        "plugin '" + sec.plugin + "' rejected its parameters: " + ex.what());
-  }
-}
-
 V3 v3(const Vec3& v) noexcept { return {v.x(), v.y(), v.z()}; }
 std::array<double, 4> q4(const Quat& q) noexcept { return {q.x(), q.y(), q.z(), q.w()}; }
 
@@ -58,12 +40,14 @@ Session::Session(const Scenario& scenario, const BlockRegistry& registry,
   ctx.scenario_dir = scenario.base_dir;
   ctx.duration_s = scenario.duration;
   ctx.resource_dir = resource_dir;
-  device_ = create<DeviceFactoryFn>(scenario, registry, BlockKind::kDevice, scenario.device, ctx);
-  controller_ = create<ControllerFactoryFn>(scenario, registry, BlockKind::kController,
-                                            scenario.controller, ctx);
-  feedback_ =
-      create<FeedbackFactoryFn>(scenario, registry, BlockKind::kFeedback, scenario.feedback, ctx);
-  remote_ = create<RemoteFactoryFn>(scenario, registry, BlockKind::kRemote, scenario.remote, ctx);
+  device_ = detail::create_block<DeviceFactoryFn>(scenario, registry, BlockKind::kDevice,
+                                                  scenario.device, ctx);
+  controller_ = detail::create_block<ControllerFactoryFn>(
+      scenario, registry, BlockKind::kController, scenario.controller, ctx);
+  feedback_ = detail::create_block<FeedbackFactoryFn>(scenario, registry, BlockKind::kFeedback,
+                                                      scenario.feedback, ctx);
+  remote_ = detail::create_block<RemoteFactoryFn>(scenario, registry, BlockKind::kRemote,
+                                                  scenario.remote, ctx);
   faults_ = FaultPlan::configure(scenario.faults, scenario.rate_hz);
   if (faults_.any()) {  // fault injection (tests): decorators around the real blocks
     device_ = make_faulty_device(std::move(device_), faults_);
