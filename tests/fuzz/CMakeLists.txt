@@ -1,4 +1,4 @@
-# libFuzzer targets (issue 10): the scenario loader and the replay CSV reader. Built only with
+# libFuzzer targets (issue 10): the scenario loader and the replay CSV and HDF5 readers. Built only with
 # -DTELEOP_BUILD_FUZZ=ON and clang (the `fuzz` preset); .ci/run runs each for FUZZ_SECONDS.
 # Seed corpora: corpus/<target>/. docs/reliability.md describes the setup.
 if(NOT TELEOP_BUILD_FUZZ)
@@ -17,6 +17,10 @@ target_link_libraries(fuzz_scenario PRIVATE
 add_executable(fuzz_replay_csv fuzz_replay_csv.cpp)
 target_link_libraries(fuzz_replay_csv PRIVATE teleop_engine teleop_replay)
 
-foreach(t fuzz_scenario fuzz_replay_csv)
+# Generates structurally valid HDF5 episodes from the input (see the file's header).
+add_executable(fuzz_replay_h5 fuzz_replay_h5.cpp)
+target_link_libraries(fuzz_replay_h5 PRIVATE teleop_replay teleop_h5)
+
+foreach(t fuzz_scenario fuzz_replay_csv fuzz_replay_h5)
   target_link_options(${t} PRIVATE -fsanitize=fuzzer)
 endforeach()

@@ -5,6 +5,12 @@
 add_executable(episode_reader_tests episode_reader_test.cpp)
 target_link_libraries(episode_reader_tests PRIVATE teleop_recording GTest::gtest_main)
 gtest_discover_tests(episode_reader_tests DISCOVERY_TIMEOUT 60)
+# The fuzz_replay_h5 regressions (tests/fuzz/regressions/replay_h5/), with the target's generator.
+add_executable(fuzz_regression_h5_tests fuzz_regression_h5_test.cpp)
+target_include_directories(fuzz_regression_h5_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/fuzz)
+target_compile_definitions(fuzz_regression_h5_tests PRIVATE TELEOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(fuzz_regression_h5_tests PRIVATE teleop_replay teleop_h5 GTest::gtest_main)
+gtest_discover_tests(fuzz_regression_h5_tests DISCOVERY_TIMEOUT 60)
 
 set(exe $<TARGET_FILE:teleop-console>)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/out)

@@ -144,9 +144,16 @@ std::vector<StylusRow> read_stylus_h5(const std::string& path) {
       }
       if (std::abs(n - 1.0) > 1e-12) r.pose.q.normalize();
     }
-    if (engaged.rows != 0) r.engaged = engaged.at(i) != 0.0 ? 1 : 0;
+    if (engaged.rows != 0) {
+      if (!std::isfinite(engaged.at(i))) fail("/raw/engaged", "not a finite number");
+      r.engaged = engaged.at(i) != 0.0 ? 1 : 0;
+    }
     if (events.rows != 0) {
-      r.valid = (static_cast<std::uint32_t>(events.at(i)) & kInvalidSampleBit) == 0;
+      const double e = events.at(i);  // event bits: an integer in [0, 2^32)
+      if (!(e >= 0.0 && e < 4294967296.0) || e != std::floor(e)) {
+        fail("/raw/events", "not an event bit set (an integer in [0, 2^32))");
+      }
+      r.valid = (static_cast<std::uint32_t>(e) & kInvalidSampleBit) == 0;
     }
   }
   return rows;
