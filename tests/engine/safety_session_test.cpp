@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "builtin_registry.h"
+#include "press_rig.h"
 #include "teleop/engine/session.h"
 
 namespace teleop {
@@ -13,26 +14,11 @@ namespace {
 // Scripted stylus: approach and press into a wall at z = 0 (reached at t = 3.5 s), then slide
 // along x at 50 mm/s from t = 5 s.
 Vec3 press_and_slide(double t) {
-  const double u = std::clamp((t - 0.5) / 3.0, 0.0, 1.0);
   const double x = t > 5.0 ? 0.05 * (t - 5.0) : 0.0;
-  return {x, 0, -0.04 * u * u * (3 - 2 * u)};
+  return test::press_at(t, -0.04) + Vec3(x, 0, 0);
 }
 
-const char* kYaml = R"(
-duration: 7
-device: { plugin: scripted }
-controller:
-  plugin: admittance
-  mass: 2
-  damping: 80
-  stiffness: 500
-  saturation: { enabled: false, threshold: 12, env_stiffness: 2.0e4 }
-feedback: { plugin: virtual_spring_damper, stiffness: 150, damping: 2 }
-remote:
-  plugin: ideal_point
-  initial_position: [0, 0, 0.02]
-  wall: { point: [0, 0, 0], normal: [0, 0, 1], stiffness: 2.0e4 }
-)";
+const std::string kYaml = test::press_yaml(7);
 
 struct FaultRun {
   std::vector<TickRecord> records;

@@ -1,10 +1,12 @@
+#include "teleop/engine/session.h"
+
 #include <gtest/gtest.h>
 
 #include <cstring>
 
 #include "alloc_guard.h"
 #include "builtin_registry.h"
-#include "teleop/engine/session.h"
+#include "press_rig.h"
 
 namespace teleop {
 namespace {
@@ -13,27 +15,10 @@ const std::string kDemo = TELEOP_SOURCE_DIR "/resources/scenarios/ideal-wall-dem
 
 // Stylus: hold 0.5 s, ramp down to `depth` (device z) over 3 s, hold.
 test::StylusScript press(double depth) {
-  return [depth](double t) {
-    const double u = std::clamp((t - 0.5) / 3.0, 0.0, 1.0);
-    return Vec3(0, 0, depth * u * u * (3 - 2 * u));
-  };
+  return [depth](double t) { return test::press_at(t, depth); };
 }
 
-const char* kPressYaml = R"(
-duration: 8
-device: { plugin: scripted }
-controller:
-  plugin: admittance
-  mass: 2
-  damping: 80
-  stiffness: 500
-  saturation: { enabled: false, threshold: 12, env_stiffness: 2.0e4 }
-feedback: { plugin: virtual_spring_damper, stiffness: 150, damping: 2 }
-remote:
-  plugin: ideal_point
-  initial_position: [0, 0, 0.02]
-  wall: { point: [0, 0, 0], normal: [0, 0, 1], stiffness: 2.0e4 }
-)";
+const std::string kPressYaml = test::press_yaml(8);
 
 struct RunResult {
   std::vector<TickRecord> records;
@@ -41,7 +26,8 @@ struct RunResult {
   MetricsSummary metrics;
 };
 
-RunResult run(const std::string& yaml, test::StylusScript script, const std::vector<std::string>& sets = {}) {
+RunResult run(const std::string& yaml, test::StylusScript script,
+              const std::vector<std::string>& sets = {}) {
   const BlockRegistry reg = test::builtin_registry(std::move(script));
   const Scenario sc = load_scenario_text(yaml, "press.yaml", "/", sets, reg);
   Session s(sc, reg);
@@ -89,7 +75,8 @@ TEST(Session, SafetyStopHoldsTheRobotAndEndsTheRun) {
   const TickRecord& last = r.records.back();
   EXPECT_TRUE(last.events & kEventSafetyStop);
   EXPECT_LT(r.records.size(), 8000u);
-  EXPECT_LE(r.metrics.max_force_norm_N, 40.0 + 487.8 * 0.3 / 3000.0 * 50);  // at most a few ticks past
+  EXPECT_LE(r.metrics.max_force_norm_N,
+            40.0 + 487.8 * 0.3 / 3000.0 * 50);              // at most a few ticks past
   EXPECT_EQ(last.f_h[0] + last.f_h[1] + last.f_h[2], 0.0);  // no force rendered after the stop
 }
 

@@ -61,25 +61,8 @@ std::vector<std::int64_t> event_ticks(const NetRun& r, std::uint32_t kind) {
   return out;
 }
 
-const char* const kPressYaml = R"(
-duration: 6
-device: { plugin: scripted }
-controller:
-  plugin: admittance
-  mass: 2
-  damping: 80
-  stiffness: 500
-  saturation: { enabled: false, threshold: 12, env_stiffness: 2.0e4 }
-feedback: { plugin: virtual_spring_damper, stiffness: 150, damping: 2 }
-remote:
-  plugin: ideal_point
-  initial_position: [0, 0, 0.02]
-  wall: { point: [0, 0, 0], normal: [0, 0, 1], stiffness: 2.0e4 }
-)";
+const std::string kPressYaml = press_yaml(6);
 
-Vec3 press_profile(double t) {
-  const double u = std::clamp((t - 0.5) / 3.0, 0.0, 1.0);
-  return Vec3(0, 0, -0.04 * u * u * (3 - 2 * u));
-}
+Vec3 press_profile(double t) { return press_at(t, -0.04); }
 
 }  // namespace teleop::test

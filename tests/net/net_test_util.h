@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "builtin_registry.h"
+#include "press_rig.h"
 #include "teleop/engine/session.h"
 
 namespace teleop::test {
@@ -31,7 +32,7 @@ NetRun run_yaml(const std::string& yaml, const BlockRegistry& reg,
 std::vector<std::int64_t> event_ticks(const NetRun& r, std::uint32_t kind);
 
 /// A scenario pressing the ideal wall: 0.5 s still, 3 s ramp down to 40 mm, then hold.
-extern const char* const kPressYaml;
+extern const std::string kPressYaml;
 /// The press profile of kPressYaml, in device coordinates.
 Vec3 press_profile(double t);
 

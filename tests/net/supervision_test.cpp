@@ -46,22 +46,8 @@ void register_outage() {
   });
 }
 
-const char* kClutchedYaml = R"(
-duration: 5
-device: { plugin: clutched }
-controller:
-  plugin: admittance
-  mass: 2
-  damping: 80
-  stiffness: 500
-  saturation: { enabled: false, threshold: 12, env_stiffness: 2.0e4 }
-feedback: { plugin: virtual_spring_damper, stiffness: 150, damping: 2 }
-remote:
-  plugin: ideal_point
-  initial_position: [0, 0, 0.02]
-  wall: { point: [0, 0, 0], normal: [0, 0, 1], stiffness: 2.0e4 }
-transport: { plugin: outage }
-)";
+const std::string kClutchedYaml =
+    test::press_yaml(5, "clutched", "transport: { plugin: outage }\n");
 
 double dist(const V3& a, const V3& b) {
   return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
