@@ -57,6 +57,20 @@ if(TELEOP_HELP2MAN AND TELEOP_GZIP)
     DEPENDS teleop-console ${CMAKE_CURRENT_SOURCE_DIR}/teleop-console.h2m
     COMMENT "Generating the man page teleop-console.1 (help2man)" VERBATIM)
   install(FILES ${manpage} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  if(TARGET teleop-remote)
+    set(remote_manpage ${gen}/teleop-remote.1.gz)
+    add_custom_command(OUTPUT ${remote_manpage}
+      COMMAND ${CMAKE_COMMAND} -E env PATH=$<TARGET_FILE_DIR:teleop-remote>:/usr/bin:/bin
+              ${TELEOP_HELP2MAN} --no-info --no-discard-stderr
+              --name "robot side of a networked Teleop Console session (Cyclone DDS)"
+              --section 1 --include ${CMAKE_CURRENT_SOURCE_DIR}/teleop-remote.h2m
+              --output ${gen}/teleop-remote.1 teleop-remote
+      COMMAND ${TELEOP_GZIP} -9nf ${gen}/teleop-remote.1
+      DEPENDS teleop-remote ${CMAKE_CURRENT_SOURCE_DIR}/teleop-remote.h2m
+      COMMENT "Generating the man page teleop-remote.1 (help2man)" VERBATIM)
+    install(FILES ${remote_manpage} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+    list(APPEND manpage ${remote_manpage})
+  endif()
 else()
   message(WARNING "help2man or gzip not found: packages get no man page")
 endif()

@@ -4,7 +4,7 @@
 #   1. cpack -G "DEB;TGZ" in BUILD_DIR;
 #   2. the .deb, extracted with dpkg-deb -x into a random temporary root, and the tarball,
 #      unpacked into another random folder and then moved (it must not care where it lives):
-#      --version, --list-plugins (every plugin loaded from inside the unpacked tree, none FAILED),
+#      --version, teleop-remote --version and its refusal of a non-dds scenario, --list-plugins (every plugin loaded from inside the unpacked tree, none FAILED),
 #      the installed scenario ideal-wall-demo headless, and a scenario from the user's XDG
 #      scenario folder by bare name -- each exit 0; the batch report lib/teleop-console/
 #      teleop-report on a one-trial batch made from the ideal-wall-demo run (no display: the
@@ -51,6 +51,17 @@ check_tree() {
   head -1 "$work/version.txt" | grep -Eq '^teleop-console [0-9]+\.[0-9]+\.[0-9]+$' \
     || fail "--version prints '$(head -1 "$work/version.txt")'"
 
+  # The robot-side server of networked runs (docs/network.md): it loads the plugins from this
+  # tree and refuses a scenario that does not use the dds transport, naming the key.
+  local remote="$root/$prefix/bin/teleop-remote"
+  [ -x "$remote" ] || fail "$remote missing"
+  "$remote" --version | grep -Eq '^teleop-remote [0-9]+\.[0-9]+\.[0-9]+$' || fail "teleop-remote --version"
+  local rc=0
+  (cd "$work" && "$remote" --scenario ideal-wall-demo --seconds 1) > "$work/remote.txt" 2>&1 || rc=$?
+  [ "$rc" -eq 2 ] && grep -q "key 'transport.plugin'" "$work/remote.txt" \
+    || { cat "$work/remote.txt"; fail "teleop-remote on a local-transport scenario exited $rc"; }
+  echo "   teleop-remote: $(head -1 "$work/remote.txt" | cut -c1-100)"
+
   log="$work/list.txt"
   "$exe" --headless --list-plugins > "$log" 2>&1 || { cat "$log"; fail "--list-plugins exited $?"; }
   grep -q ' FAILED ' "$log" && { cat "$log"; fail "a plugin failed to load"; }
@@ -75,7 +86,7 @@ check_tree() {
     > "$batch/results.csv"
   printf '{"batch": {"scenarios": ["C-demo"], "trials": 1, "base_seed": 1, "shard": null, "jobs": 1, "version": "%s"}, "scenarios": {}}\n' \
     "$(head -1 "$work/version.txt" | cut -d' ' -f2)" > "$batch/summary.json"
-  local rc=0
+  rc=0
   (cd "$work" && env -u QT_QPA_PLATFORM "$report" "$batch") > "$work/report.txt" 2>&1 || rc=$?
   [ "$rc" -eq 0 ] || { cat "$work/report.txt"; fail "installed teleop-report exited $rc"; }
   for f in report.html figures/force-C-demo.png figures/chalk-C-demo.png; do

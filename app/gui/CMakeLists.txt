@@ -25,7 +25,9 @@ target_link_libraries(teleop-gui PUBLIC
   teleop_plugin_host teleop_engine teleop_recording teleop_plugin_sdk_gui Qt6::Widgets Qt6::OpenGLWidgets Qt6::PrintSupport
   QCustomPlotQt6::QCustomPlotQt6 assimp::assimp urdfdom::urdfdom_model PkgConfig::OSG)
 find_package(Threads REQUIRED)
-target_link_libraries(teleop-gui PRIVATE Threads::Threads)
+# teleop_net: the GUI master can use `transport: { plugin: dds }` (it holds its own copy of the
+# static engine, hence of the link registry, so it registers the transport itself).
+target_link_libraries(teleop-gui PRIVATE Threads::Threads teleop_net)
 # A private library of the console (dlopen()ed, linked by nothing else): it lives in
 # lib/teleop-console/, not on the linker path, in the build tree as in the install tree.
 set(TELEOP_GUI_SUBDIR "${CMAKE_INSTALL_LIBDIR}/teleop-console")

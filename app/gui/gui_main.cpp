@@ -11,6 +11,7 @@
 #include "main_window.h"
 #include "recording_control.h"
 #include "teleop/host/scenario_paths.h"
+#include "teleop/net/dds.h"
 #include "teleop_gui.h"
 
 namespace {
@@ -30,6 +31,7 @@ void set_default_gl_format() {
 extern "C" int teleop_gui_main(int argc, char** argv) {
   set_default_gl_format();
   QApplication app(argc, argv);
+  teleop::net::register_dds_transport();  // transport: { plugin: dds } (docs/network.md)
   QApplication::setApplicationName(QStringLiteral("teleop-console"));
   QApplication::setOrganizationName(QStringLiteral("teleop-console"));
 

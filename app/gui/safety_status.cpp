@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 #include <QStringList>
 
+#include "teleop/engine/remote_link.h"
 #include "teleop/engine/tick_record.h"
 
 namespace teleop::gui {
@@ -20,6 +21,12 @@ QString safety_event_text(std::uint32_t events, double t) {
   if (events & kEventSafetyReset) parts << tr("safety faults reset");
   if (events & kEventFaultStart) parts << tr("injected fault started");
   if (events & kEventFaultEnd) parts << tr("injected fault ended");
+  if (events & kEventLinkStale) parts << tr("remote link stale - force zeroed, remote holding");
+  if (events & kEventLinkStop)
+    parts << tr("remote link lost - controlled stop; release the clutch to re-engage");
+  if (events & kEventLinkDisconnected) parts << tr("remote disconnected");
+  if (events & kEventLinkRestored) parts << tr("remote link restored");
+  if (events & kEventLinkBadPacket) parts << tr("bad packet from the remote dropped");
   if (parts.isEmpty()) return {};
   return tr("Safety at t = %1 s: %2 (details in events.jsonl)")
       .arg(t, 0, 'f', 3)

@@ -17,4 +17,6 @@ target_link_libraries(teleop_net PUBLIC teleop_engine PRIVATE teleop_net_types)
 
 add_executable(teleop-remote src/remote_main.cpp)
 target_link_libraries(teleop-remote PRIVATE teleop_net teleop_plugin_host Qt6::Core)
+target_compile_definitions(teleop-remote PRIVATE TELEOP_VERSION="${PROJECT_VERSION}")
+install(TARGETS teleop-remote RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # Not installed yet: the package would need its man page and lintian review (docs/network.md).

@@ -19,7 +19,7 @@ gtest_discover_tests(net_tests TEST_PREFIX "net." DISCOVERY_TIMEOUT 60)
 if(TARGET teleop-remote AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   add_executable(net_ros_reader ros_reader.cpp)
   target_link_libraries(net_ros_reader PRIVATE teleop_net_types)
-  foreach(mode normal kill noremote)
+  foreach(mode normal kill noremote restart)
     add_test(NAME net.dds_two_process_${mode}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_two_process.sh $<TARGET_FILE_DIR:teleop-console>
                      ${PROJECT_SOURCE_DIR}/resources/scenarios/ideal-wall-demo.yaml
@@ -27,6 +27,16 @@ if(TARGET teleop-remote AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
     set_tests_properties(net.dds_two_process_${mode} PROPERTIES LABELS net TIMEOUT 60
                          RESOURCE_LOCK cpu_realtime)
   endforeach()
+  find_program(XVFB_RUN xvfb-run)
+  if(TARGET teleop-gui AND XVFB_RUN)
+    # The GUI as the DDS master (docs/network.md).
+    add_test(NAME net.dds_gui_master
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_gui.sh $<TARGET_FILE_DIR:teleop-console>
+                     ${PROJECT_SOURCE_DIR}/resources/scenarios/ideal-wall-demo.yaml
+                     ${CMAKE_CURRENT_BINARY_DIR}/dds_gui)
+    set_tests_properties(net.dds_gui_master PROPERTIES LABELS "net;gui" TIMEOUT 90
+                         RESOURCE_LOCK cpu_realtime)
+  endif()
 endif()
 if(TARGET teleop-remote)
   # Round-trip benchmark (docs/benchmarks.md); built, not run by ctest.

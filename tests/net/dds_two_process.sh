@@ -3,8 +3,11 @@
 # console is the master, at 1 kHz. Checks zero loss both ways, that a plain Cyclone reader using
 # the ROS 2 type names receives the rt/ topics, (mode kill) that kill -9 of the remote is
 # detected by the master: link events, zero force from then on, a complete log, and (mode
-# noremote) that a master without a remote fails with exit code 2 naming the topic and domain.
-#   dds_two_process.sh BIN_DIR SCENARIO WORK_DIR [normal|kill|noremote]
+# noremote) that a master without a remote fails with exit code 2 naming the topic and domain,
+# and (mode restart) that after a kill -9 a new remote process can be started and the operator
+# re-engages through it without a jump (the stylus profile releases the clutch at 5 s and
+# presses it again at 6 s).
+#   dds_two_process.sh BIN_DIR SCENARIO WORK_DIR [normal|kill|noremote|restart]
 set -euo pipefail
 bin=$1 scenario=$2 work=$3 mode=${4:-normal}
 rm -rf "$work" && mkdir -p "$work"
@@ -46,11 +49,29 @@ if [ "$mode" = normal ]; then
 fi
 master_duration=4
 [ "$mode" = kill ] && master_duration=6
+device=()
+if [ "$mode" = restart ]; then
+  master_duration=9
+  # The scenario's stylus profile as an HDF5 episode with a clutch track (released 5-6 s).
+  stylus_csv="$(dirname "$scenario")/$(sed -n 's/^ *file: *//p' "$scenario" | head -1)"
+  /usr/bin/python3 - "$stylus_csv" "$work/clutch.h5" <<'PY' || fail "cannot make the clutch episode"
+import sys, numpy as np, h5py
+d = np.loadtxt(sys.argv[1], delimiter=",", skiprows=1)
+t = d[:, 0]
+engaged = np.where((t >= 5.0) & (t < 6.0), 0.0, 1.0)
+with h5py.File(sys.argv[2], "w") as f:
+    f["/raw/t"] = t
+    f["/raw/stylus"] = d[:, 1:4]
+    f["/raw/stylus_q"] = d[:, 4:8]
+    f["/raw/engaged"] = engaged
+PY
+  device=(--set "device.file=$work/clutch.h5")
+fi
 set +e
-"$bin/teleop-console" --headless --scenario "$scenario" "${sets[@]}" --duration $master_duration \
-  --out "$work/master" > "$work/master.out" 2>&1 &
+"$bin/teleop-console" --headless --scenario "$scenario" "${sets[@]}" "${device[@]}" \
+  --duration $master_duration --out "$work/master" > "$work/master.out" 2>&1 &
 master_pid=$!
-if [ "$mode" = kill ]; then
+if [ "$mode" = kill ] || [ "$mode" = restart ]; then
   # Kill the remote in contact: once it has applied master command 3500 (t = 3.5 s; the demo
   # touches the wall at 2.6 s). Its log is flushed every ~0.2 s.
   for _ in $(seq 300); do
@@ -61,11 +82,21 @@ if [ "$mode" = kill ]; then
   kill -9 $remote_pid
   echo "killed the remote at master seq ${seq_now:-?}"
 fi
+if [ "$mode" = restart ]; then
+  sleep 0.5  # an outage of several hundred ms: stale, controlled stop, disconnected
+  "$bin/teleop-remote" --scenario "$scenario" "${sets[@]}" --out "$work/remote2" --seconds 20 \
+    > "$work/remote2.out" 2>&1 &
+  remote_pid=$!
+  echo "started a new remote"
+fi
 wait $master_pid
 master_rc=$?
 set -e
 cat "$work/master.out"
-[ "$mode" = kill ] || { kill -TERM $remote_pid; wait $remote_pid || true; cat "$work/remote.out"; }
+case $mode in
+  normal) kill -TERM $remote_pid; wait $remote_pid || true; cat "$work/remote.out" ;;
+  restart) kill -TERM $remote_pid; wait $remote_pid || true; cat "$work/remote2.out" ;;
+esac
 [ $master_rc -eq 0 ] || fail "master exit code $master_rc"
 rows=$(($(wc -l < "$work/master/log.csv") - 1))
 [ $rows -eq $((master_duration * 1000)) ] || fail "master log has $rows rows"
@@ -82,6 +113,26 @@ if [ "$mode" = normal ]; then
   wait $reader_pid || fail "ROS-typed reader: $(cat "$work/reader.out")"
   cat "$work/reader.out"
   [ -s "$work/remote/remote_log.csv" ] || fail "no remote log"
+elif [ "$mode" = restart ]; then
+  for k in link_stale link_controlled_stop link_disconnected link_restored; do
+    grep -q "\"kind\": \"$k\"" "$work/master/events.jsonl" || fail "no $k event"
+  done
+  [ "$(grep -c '"kind": "engaged"' "$work/master/events.jsonl")" -ge 2 ] || fail "no re-engagement"
+  # The new remote: it moves under the master's commands after the re-engagement at 6 s, and its
+  # compliant reference never jumps (the new epoch re-aligns it on the robot's own pose).
+  /usr/bin/python3 - "$work/remote2/remote_log.csv" "$work/master/log.csv" <<'PY' || fail "re-engagement"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+p = [tuple(float(r[c]) for c in ("p_c_x", "p_c_y", "p_c_z")) for r in rows]
+step = max(max(abs(a - b) for a, b in zip(p[i], p[i - 1])) for i in range(1, len(p)))
+late = [q for q, r in zip(p, rows) if int(r["master_seq"]) > 6500]
+moved = max(max(abs(a - b) for a, b in zip(q, late[0])) for q in late) if late else 0.0
+master = list(csv.DictReader(open(sys.argv[2])))
+felt = [r for r in master[6500:] if any(float(r[c]) != 0.0 for c in ("f_h_x", "f_h_y", "f_h_z"))]
+print(f"new remote: {len(rows)} ticks, largest p_c step {step * 1e3:.3f} mm, moved {moved * 1e3:.1f} mm "
+      f"after the re-engagement; master rows with force after it: {len(felt)}")
+sys.exit(0 if rows and step < 0.5e-3 and moved > 2e-3 and felt else 1)
+PY
 else
   for k in link_stale link_controlled_stop link_disconnected; do
     grep -q "\"kind\": \"$k\"" "$work/master/events.jsonl" || fail "no $k event"

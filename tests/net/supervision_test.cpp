@@ -173,5 +173,41 @@ TEST(RemoteEndpoint, HoldsOnStaleStopsAfterMissesAndDropsBadPackets) {
   EXPECT_EQ(out.status, 0u);
 }
 
+// A remote (re)started under a running, disengaged master must not follow the reference that
+// master holds for another robot: it keeps its own pose until an engaged command arrives.
+TEST(RemoteEndpoint, NewRemoteHoldsItsPoseUntilTheMasterEngages) {
+  const BlockRegistry reg = test::builtin_registry();
+  const Scenario sc = load_scenario_text(test::kPressYaml, "e.yaml", "/", {}, reg);
+  auto ep = RemoteEndpoint::create(sc, reg, "");
+  RemoteState s0;
+  ep->initial_state(s0);
+  MasterPacket m;
+  m.p_h = s0.ee.p + Vec3(0, 0, -0.03);  // 30 mm away: where the previous robot was sent
+  m.q_h = s0.ee.q;
+  m.engaged = false;  // controlled stop on the master: clutch forced open
+  m.engage_epoch = 7;
+  RemotePacket out;
+  std::int64_t k = 0;
+  for (; k < 300; ++k) {
+    m.seq = static_cast<std::uint64_t>(4000 + k);
+    ep->step(k, &m, out);
+  }
+  EXPECT_NEAR((out.state.ee.p - s0.ee.p).norm(), 0.0, 1e-6);
+  EXPECT_NEAR((out.ctrl.p_c - s0.ee.p).norm(), 0.0, 1e-6);
+  // The operator re-engages (new epoch): the master's mapping starts from this robot's pose and
+  // the remote follows from there, without a step.
+  m.engaged = true;
+  m.engage_epoch = 8;
+  m.p_h = s0.ee.p;
+  for (int i = 0; i < 500; ++i, ++k) {
+    m.seq = static_cast<std::uint64_t>(4000 + k);
+    m.p_h = s0.ee.p + Vec3(0.01 * i / 500.0, 0, 0);
+    const Vec3 before = out.ctrl.p_c;
+    ep->step(k, &m, out);
+    ASSERT_LT((out.ctrl.p_c - before).norm(), 1e-4) << "tick " << k;
+  }
+  EXPECT_GT(out.state.ee.p.x() - s0.ee.p.x(), 0.005);  // it follows once engaged
+}
+
 }  // namespace
 }  // namespace teleop

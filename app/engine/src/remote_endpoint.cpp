@@ -79,6 +79,8 @@ void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePack
       controller_->reset(state_.ee);
       stopped_ = false;
     }
+    if (!have_master_) hold_ = state_.ee;
+    if (cmd->engaged) aligned_ = true;
     last_ = *cmd;
     have_master_ = true;
     age_ = 0;
@@ -101,7 +103,11 @@ void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePack
   // workspace box, rate limit). A latched protective stop holds the robot.
   const double sensed = state_.sensor.force.norm();
   const Wrench sensor = SafetySupervisor::check_sensor(safety_p_, *safety_s_, state_.sensor);
-  ControllerInputs cin{last_.p_h, last_.q_h, sensor, state_.ee.q};
+  // Until aligned, the master's disengaged reference may belong to another robot (a remote
+  // restarted mid-run): hold the pose this robot had when the master first reached it.
+  const bool follow = aligned_ || !have_master_;
+  ControllerInputs cin{follow ? last_.p_h : hold_.p, follow ? last_.q_h : hold_.q, sensor,
+                       state_.ee.q};
   controller_->step(cin, ctrl_);
   const bool stop = SafetySupervisor::hold(*safety_s_);
   const Pose safe_cmd =

@@ -2,9 +2,10 @@
 // plugins and the scenario like teleop-console, then runs the controller, safety check and
 // remote robot in real time, serving the master over DDS (docs/network.md).
 //
-//   teleop-remote --scenario FILE [--set key=value]... [--out DIR] [--seconds S]
+//   teleop-remote --scenario FILE [--set key=value]... [--out DIR] [--seconds S] (--help)
 //
 // Exit codes: 0 stopped (SIGINT/SIGTERM or --seconds), 2 bad input or DDS setup failure.
+#include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QStringList>
 #include <atomic>
@@ -16,44 +17,77 @@
 #include "teleop/host/scenario_paths.h"
 #include "teleop/net/dds.h"
 
+#ifndef TELEOP_VERSION
+#define TELEOP_VERSION "0"
+#endif
+
 namespace {
 std::atomic<bool> g_stop{false};
 extern "C" void on_signal(int) { g_stop.store(true); }
-
-int usage() {
-  std::fprintf(stderr,
-               "usage: teleop-remote --scenario FILE [--set key.path=value]... [--out DIR]\n"
-               "                     [--seconds S] [--plugin-path DIR]... [--quiet]\n");
-  return 2;
-}
 }  // namespace
 
 int main(int argc, char** argv) {
   QCoreApplication app(argc, argv);
-  QString scenario;
-  QStringList plugin_dirs;
-  std::vector<std::string> sets;
-  teleop::net::RemoteServerOptions opt;
-  const QStringList args = app.arguments();
-  for (int i = 1; i < args.size(); ++i) {
-    const QString& a = args[i];
-    const bool has_value = i + 1 < args.size();
-    if (a == "--scenario" && has_value)
-      scenario = args[++i];
-    else if (a == "--set" && has_value)
-      sets.push_back(args[++i].toStdString());
-    else if (a == "--out" && has_value)
-      opt.out_dir = args[++i].toStdString();
-    else if (a == "--plugin-path" && has_value)
-      plugin_dirs << args[++i];
-    else if (a == "--seconds" && has_value)
-      opt.max_seconds = args[++i].toDouble();
-    else if (a == "--quiet")
-      opt.quiet = true;
-    else
-      return usage();
+  QCoreApplication::setApplicationName(QStringLiteral("teleop-remote"));
+  QCoreApplication::setApplicationVersion(QStringLiteral(TELEOP_VERSION));
+  QCommandLineParser cli;
+  cli.setApplicationDescription(QStringLiteral(
+      "Teleop Console's robot side: runs the admittance controller, the remote safety checks and\n"
+      "the robot (or its simulation) of a scenario with transport: { plugin: dds }, in real time,\n"
+      "serving a teleop-console master over Cyclone DDS (docs/network.md). Runs until SIGINT or\n"
+      "SIGTERM, or --seconds. Exit codes: 0 stopped, 2 bad input or DDS setup failure."));
+  cli.addHelpOption();
+  cli.addVersionOption();
+  const QCommandLineOption scenario_opt(
+      QStringLiteral("scenario"),
+      QStringLiteral("Scenario YAML file, or a bare name looked up like teleop-console does."),
+      QStringLiteral("FILE"));
+  const QCommandLineOption set_opt(QStringLiteral("set"),
+                                   QStringLiteral("Override a scenario key. Repeatable."),
+                                   QStringLiteral("key.path=value"));
+  const QCommandLineOption out_opt(
+      QStringLiteral("out"), QStringLiteral("Write remote_log.csv and remote_events.jsonl here."),
+      QStringLiteral("DIR"));
+  const QCommandLineOption seconds_opt(QStringLiteral("seconds"),
+                                       QStringLiteral("Stop after S seconds (default: never)."),
+                                       QStringLiteral("S"));
+  const QCommandLineOption plugin_opt(QStringLiteral("plugin-path"),
+                                      QStringLiteral("Extra plugin folder. Repeatable."),
+                                      QStringLiteral("DIR"));
+  const QCommandLineOption quiet_opt(QStringLiteral("quiet"),
+                                     QStringLiteral("No start and summary lines."));
+  cli.addOptions({scenario_opt, set_opt, out_opt, seconds_opt, plugin_opt, quiet_opt});
+  if (!cli.parse(app.arguments())) {
+    std::fprintf(stderr, "teleop-remote: %s (see --help)\n", qPrintable(cli.errorText()));
+    return 2;
   }
-  if (scenario.isEmpty()) return usage();
+  if (cli.isSet(QStringLiteral("help"))) cli.showHelp(0);
+  if (cli.isSet(QStringLiteral("version"))) cli.showVersion();
+  if (!cli.positionalArguments().isEmpty()) {
+    std::fprintf(stderr, "teleop-remote: unexpected argument '%s' (see --help)\n",
+                 qPrintable(cli.positionalArguments().first()));
+    return 2;
+  }
+  const QString scenario = cli.value(scenario_opt);
+  const QStringList plugin_dirs = cli.values(plugin_opt);
+  std::vector<std::string> sets;
+  for (const QString& v : cli.values(set_opt)) sets.push_back(v.toStdString());
+  teleop::net::RemoteServerOptions opt;
+  opt.out_dir = cli.value(out_opt).toStdString();
+  opt.quiet = cli.isSet(quiet_opt);
+  if (cli.isSet(seconds_opt)) {
+    bool ok = false;
+    opt.max_seconds = cli.value(seconds_opt).toDouble(&ok);
+    if (!ok || !(opt.max_seconds > 0.0)) {
+      std::fprintf(stderr, "teleop-remote: --seconds: expected a positive number, got '%s'\n",
+                   qPrintable(cli.value(seconds_opt)));
+      return 2;
+    }
+  }
+  if (scenario.isEmpty()) {
+    std::fprintf(stderr, "teleop-remote: --scenario FILE is required (see --help)\n");
+    return 2;
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   opt.stop = &g_stop;

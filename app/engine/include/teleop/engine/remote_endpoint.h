@@ -68,6 +68,10 @@ class RemoteEndpoint {
   std::int64_t bad_ = 0;
   bool have_master_ = false;
   bool stopped_ = false;
+  /// False until an engaged command of the current epoch arrives: a remote (re)started under a
+  /// master holds its own pose, not a reference the master computed for another robot.
+  bool aligned_ = false;
+  Pose hold_;  ///< the robot's pose at the first command, held while not aligned
 };
 
 }  // namespace teleop
