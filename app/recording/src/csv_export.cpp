@@ -32,10 +32,7 @@ long long export_csv(const std::string& episode, const std::string& csv) {
     const std::string path = "/raw/" + n;
     if (!has_dataset(file.get(), path)) continue;
     Table tab = read_table(file.get(), episode, path);
-    if (tab.rows != t.rows) {
-      throw ConfigError(episode + ": dataset '" + path + "' has " + std::to_string(tab.rows) +
-                        " rows, '/raw/t' has " + std::to_string(t.rows));
-    }
+    require_rows(tab, episode, path, t.rows, "/raw/t");
     for (size_t c = 0; c < tab.cols; ++c) {
       header += ",raw/" + n + (tab.cols > 1 ? "/" + component(tab.cols, c) : "");
     }

@@ -40,10 +40,7 @@ EpisodeReader::EpisodeReader(const std::string& path) : path_(path) {
   const size_t n = raw_t_.size();
   auto raw = [&](const char* name, size_t cols) {
     h5::Table tab = h5::read_table(f, path, name, cols);
-    if (tab.rows != n) {
-      throw ConfigError(path + ": dataset '" + name + "': " + std::to_string(tab.rows) +
-                        " rows, expected " + std::to_string(n) + " (as /raw/t)");
-    }
+    h5::require_rows(tab, path, name, n, "/raw/t");
     return tab;
   };
   const h5::Table tick = raw("/raw/tick", 1);
@@ -69,10 +66,7 @@ EpisodeReader::EpisodeReader(const std::string& path) : path_(path) {
     const size_t m = at.rows;
     auto act = [&](const char* name, size_t cols) {
       h5::Table tab = h5::read_table(f, path, name, cols);
-      if (tab.rows != m) {
-        throw ConfigError(path + ": dataset '" + name + "': " + std::to_string(tab.rows) +
-                          " rows, expected " + std::to_string(m) + " (as /observations/t)");
-      }
+      h5::require_rows(tab, path, name, m, "/observations/t");
       return tab;
     };
     qpos_ = act("/observations/qpos", 0);

@@ -39,6 +39,13 @@ bool has_dataset(hid_t file, const std::string& name) {
   return info.type == H5O_TYPE_DATASET;
 }
 
+void require_rows(const Table& table, const std::string& path, const std::string& name, size_t rows,
+                  const std::string& reference) {
+  if (table.rows == rows) return;
+  throw ConfigError(path + ": dataset '" + name + "' has " + std::to_string(table.rows) +
+                    " rows, '" + reference + "' has " + std::to_string(rows));
+}
+
 Table read_table(hid_t file, const std::string& path, const std::string& name, size_t cols) {
   const std::string where = path + ": dataset '" + name + "'";
   if (!has_dataset(file, name)) throw ConfigError(where + " is missing");

@@ -61,7 +61,8 @@ std::vector<StylusRow> parse_stylus_csv(const std::string& text, const std::stri
     ++lineno;
     line = trim(line);
     if (lineno == 1) {
-      if (line != kHeader) fail(std::string("expected the header '") + kHeader + "', got '" + line + "'");
+      if (line != kHeader)
+        fail(std::string("expected the header '") + kHeader + "', got '" + line + "'");
       continue;
     }
     if (line.empty() || line[0] == '#') continue;
@@ -69,7 +70,8 @@ std::vector<StylusRow> parse_stylus_csv(const std::string& text, const std::stri
     size_t pos = 0;
     for (int c = 0; c < 8; ++c) {
       size_t end = line.find(',', pos);
-      if (c < 7 && end == std::string::npos) fail("expected 8 columns, got " + std::to_string(c + 1));
+      if (c < 7 && end == std::string::npos)
+        fail("expected 8 columns, got " + std::to_string(c + 1));
       if (c == 7) {
         if (end != std::string::npos) fail("expected 8 columns, got more");
         end = line.size();
@@ -78,18 +80,21 @@ std::vector<StylusRow> parse_stylus_csv(const std::string& text, const std::stri
       const char* b = cell.data();
       auto [ptr, ec] = std::from_chars(b, b + cell.size(), v[c]);
       if (ec != std::errc() || ptr != b + cell.size() || cell.empty() || !std::isfinite(v[c])) {
-        fail(std::string("column '") + kColumns[c] + "': expected a finite number, got '" + cell + "'");
+        fail(std::string("column '") + kColumns[c] + "': expected a finite number, got '" + cell +
+             "'");
       }
       pos = end + 1;
     }
     if (!rows.empty() && !(v[0] > rows.back().t)) fail("column 't': times must increase strictly");
     Quat q(v[7], v[4], v[5], v[6]);
     const double n = q.norm();
-    if (std::abs(n - 1.0) > 1e-3) fail("quaternion (qx, qy, qz, qw) is not unit length (norm " + std::to_string(n) + ")");
+    if (std::abs(n - 1.0) > 1e-3)
+      fail("quaternion (qx, qy, qz, qw) is not unit length (norm " + std::to_string(n) + ")");
     q.normalize();
     rows.push_back({v[0], Pose{Vec3(v[1], v[2], v[3]), q}});
   }
-  if (lineno == 0) throw ConfigError(name + ": empty file (expected the header '" + std::string(kHeader) + "')");
+  if (lineno == 0)
+    throw ConfigError(name + ": empty file (expected the header '" + std::string(kHeader) + "')");
   if (rows.empty()) throw ConfigError(name + ": no samples after the header");
   return rows;
 }
@@ -110,19 +115,13 @@ std::vector<StylusRow> read_stylus_h5(const std::string& path) {
   auto optional = [&](const char* name, size_t cols) {
     h5::Table tab;
     if (h5::has_dataset(f.get(), name)) tab = h5::read_table(f.get(), path, name, cols);
-    if (tab.rows != 0 && tab.rows != t.rows) {
-      throw ConfigError(path + ": dataset '" + name + "' has " + std::to_string(tab.rows) +
-                        " rows, '/raw/t' has " + std::to_string(t.rows));
-    }
+    if (tab.rows != 0) h5::require_rows(tab, path, name, t.rows, "/raw/t");
     return tab;
   };
   const h5::Table q = optional("/raw/stylus_q", 4);
   const h5::Table engaged = optional("/raw/engaged", 1);
   const h5::Table events = optional("/raw/events", 1);
-  if (p.rows != t.rows) {
-    throw ConfigError(path + ": dataset '/raw/stylus' has " + std::to_string(p.rows) +
-                      " rows, '/raw/t' has " + std::to_string(t.rows));
-  }
+  h5::require_rows(p, path, "/raw/stylus", t.rows, "/raw/t");
   if (t.rows == 0) throw ConfigError(path + ": dataset '/raw/t' is empty (no samples)");
   std::vector<StylusRow> rows(t.rows);
   for (size_t i = 0; i < t.rows; ++i) {

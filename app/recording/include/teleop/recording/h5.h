@@ -61,6 +61,10 @@ bool has_dataset(hid_t file, const std::string& name);
 /// Reads dataset `name` converted to double. `cols` = 0 accepts any column count, 1 requires a
 /// 1-D dataset (or N x 1), n > 1 requires N x n. Throws ConfigError naming `path` and `name`.
 Table read_table(hid_t file, const std::string& path, const std::string& name, size_t cols = 0);
+/// Requires `table` (dataset `name` of `path`) to have `rows` rows, as dataset `reference` has.
+/// Throws ConfigError "<path>: dataset '<name>' has R rows, '<reference>' has N".
+void require_rows(const Table& table, const std::string& path, const std::string& name, size_t rows,
+                  const std::string& reference);
 /// Names of the members of group `group` (sorted by name); empty when it does not exist.
 std::vector<std::string> list_group(hid_t file, const std::string& group);
 /// A root attribute as text (strings as-is, numbers formatted); empty when absent.
