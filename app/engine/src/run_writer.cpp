@@ -233,6 +233,8 @@ std::string metrics_json(const Session& session, double wall_seconds,
   field("peak_force_N", num(m.peak_force_N));
   field("md_N", num(m.md_N));
   field("delta_fmax_N", num(m.delta_fmax_N));
+  field("execution_mean_force_N", num(m.execution_mean_force_N));
+  field("execution_md_N", num(m.execution_md_N));
   field("human_mean_N", num(session.metrics().config().human_mean_N));
   field("human_peak_N", num(session.metrics().config().human_peak_N));
   field("max_force_norm_N", num(m.max_force_norm_N));
