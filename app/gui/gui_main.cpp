@@ -10,6 +10,7 @@
 #include "episode_timeline.h"
 #include "main_window.h"
 #include "recording_control.h"
+#include "teleop/host/run_options.h"
 #include "teleop/host/scenario_paths.h"
 #include "teleop/net/dds.h"
 #include "teleop_gui.h"
@@ -37,42 +38,14 @@ extern "C" int teleop_gui_main(int argc, char** argv) {
 
   QCommandLineParser cli;
   cli.addHelpOption();
-  const QCommandLineOption scenario(QStringLiteral("scenario"),
-                                    QStringLiteral("Scenario YAML file."), QStringLiteral("FILE"));
-  const QCommandLineOption plugin_path(QStringLiteral("plugin-path"),
-                                       QStringLiteral("Extra plugin folder. Repeatable."),
-                                       QStringLiteral("DIR"));
-  const QCommandLineOption screenshot(QStringLiteral("screenshot"),
-                                      QStringLiteral("Run, save a PNG of the window, exit."),
-                                      QStringLiteral("FILE"));
-  const QCommandLineOption run_for(
-      QStringLiteral("run-for"), QStringLiteral("With --screenshot: seconds of real-time running."),
-      QStringLiteral("S"), QStringLiteral("5"));
-  // As in headless mode, so a GUI run and a headless run of the same command line are the same
-  // trial: they override the scenario given with --scenario (or the default one).
-  const QCommandLineOption seed(QStringLiteral("seed"), QStringLiteral("Override the seed."),
-                                QStringLiteral("N"));
-  const QCommandLineOption duration(QStringLiteral("duration"),
-                                    QStringLiteral("Override the duration (s)."),
-                                    QStringLiteral("S"));
-  const QCommandLineOption set(QStringLiteral("set"),
-                               QStringLiteral("Override a scenario key. Repeatable."),
-                               QStringLiteral("KEY=VALUE"));
-  const QCommandLineOption episode(QStringLiteral("episode"),
-                                   QStringLiteral("Open an HDF5 episode in the timeline."),
-                                   QStringLiteral("FILE.h5"));
-  const QCommandLineOption at(QStringLiteral("at"),
-                              QStringLiteral("With --episode: show the episode at this time (s)."),
-                              QStringLiteral("S"), QStringLiteral("0"));
-  const QCommandLineOption record(
-      QStringLiteral("record"),
-      QStringLiteral("Record an HDF5 episode from the start of the run (Record menu)."),
-      QStringLiteral("FILE.h5"));
-  cli.addOptions(
-      {scenario, plugin_path, screenshot, run_for, seed, duration, set, episode, at, record});
-  // Options of headless mode only are accepted and ignored here.
-  cli.addOption(QCommandLineOption(QStringLiteral("out"), QString(), QStringLiteral("V")));
-  cli.addOption(QCommandLineOption(QStringLiteral("quiet")));
+  // As in headless mode (one declaration), so a GUI run and a headless run of the same command
+  // line are the same trial; --out and --quiet are accepted and ignored here.
+  const teleop::host::RunOptions run;
+  const auto& [scenario, seed, duration, set, plugin_path, out, quiet, record] = run;
+  run.add_to(cli);
+  const teleop::host::GuiOptions gui;
+  const auto& [screenshot, run_for, episode, at] = gui;
+  gui.add_to(cli);
   if (!cli.parse(QApplication::arguments())) {
     std::fprintf(stderr, "teleop-console: error: %s\n", qPrintable(cli.errorText()));
     return 2;
@@ -80,10 +53,7 @@ extern "C" int teleop_gui_main(int argc, char** argv) {
 
   teleop::gui::MainWindow window(cli.values(plugin_path));
   window.show();
-  QStringList sets;
-  if (cli.isSet(seed)) sets << QStringLiteral("seed=") + cli.value(seed);
-  if (cli.isSet(duration)) sets << QStringLiteral("duration=") + cli.value(duration);
-  sets << cli.values(set);
+  const QStringList sets = run.overrides(cli);
   QString scenario_path = cli.value(scenario);
   try {  // a bare name (e.g. "freehand"): the user's folder, then the installed scenarios
     if (cli.isSet(scenario)) scenario_path = teleop::host::resolve_scenario(scenario_path);

@@ -75,32 +75,10 @@ int main(int argc, char** argv) {
   cli.addVersionOption();
   const QCommandLineOption headless(QStringLiteral("headless"),
                                     QStringLiteral("Run without a GUI, as fast as possible."));
-  const QCommandLineOption scenario(QStringLiteral("scenario"),
-      QStringLiteral("Scenario YAML file, or a bare name (no slash, .yaml optional) looked up in "
-                     "$XDG_DATA_HOME/teleop-console/scenarios, then the installed scenarios."),
-      QStringLiteral("FILE|NAME"));
-  const QCommandLineOption out(
-      QStringLiteral("out"),
-      QStringLiteral("Output directory (default: results/<scenario>; batch: results/batch)."),
-      QStringLiteral("DIR"));
-  const QCommandLineOption seed(
-      QStringLiteral("seed"),
-      QStringLiteral("Override the seed (batch: the base seed BASE, trial k runs with BASE+k)."),
-      QStringLiteral("N"));
-  const QCommandLineOption duration(QStringLiteral("duration"),
-                                    QStringLiteral("Override the duration (s)."),
-                                    QStringLiteral("S"));
-  const QCommandLineOption set(QStringLiteral("set"),
-                               QStringLiteral("Override a scenario key, e.g. controller.stiffness=[500,500,500]. Repeatable."),
-                               QStringLiteral("KEY=VALUE"));
-  const QCommandLineOption plugin_path(QStringLiteral("plugin-path"),
-                                       QStringLiteral("Extra plugin folder. Repeatable."),
-                                       QStringLiteral("DIR"));
   const QCommandLineOption list(QStringLiteral("list-plugins"),
                                 QStringLiteral("List plugins with their load status and exit."));
   const QCommandLineOption params(QStringLiteral("list-parameters"),
                                   QStringLiteral("Print every scenario key (Markdown) and exit."));
-  const QCommandLineOption quiet(QStringLiteral("quiet"), QStringLiteral("Print errors only."));
   const QCommandLineOption batch(QStringLiteral("batch"),
                                  QStringLiteral("Batch mode: seeded trials of --scenarios."));
   const QCommandLineOption scenarios(
@@ -120,11 +98,6 @@ int main(int argc, char** argv) {
   const QCommandLineOption merge(
       QStringLiteral("merge"),
       QStringLiteral("Merge the batch folders given as arguments into --out."));
-  const QCommandLineOption record(
-      QStringLiteral("record"),
-      QStringLiteral(
-          "Record the run as an HDF5 episode (ALOHA/ACT layout + /raw/; docs/recording.md)."),
-      QStringLiteral("FILE.h5"));
   const QCommandLineOption record_rate(
       QStringLiteral("record-rate"),
       QStringLiteral("Rate of the episode's ACT datasets; divides the control rate (default 50)."),
@@ -139,17 +112,30 @@ int main(int argc, char** argv) {
       QStringLiteral("Write the episode's /raw/ streams to --out as CSV (one column per signal) "
                      "and exit."),
       QStringLiteral("EP.h5"));
-  cli.addOptions({headless, scenario, out,    seed,        duration,      set,       plugin_path,
-                  list,     params,   quiet,  batch,       scenarios,     trials,    jobs,
-                  shard,    merge,    record, record_rate, replay_device, export_csv});
+  const teleop::host::RunOptions run;  // shared with the GUI
+  const auto& [scenario, seed, duration, set, plugin_path, out, quiet, record] = run;
+  cli.addOption(headless);
+  run.add_to(cli);
+  cli.addOptions({list, params, batch, scenarios, trials, jobs, shard, merge, record_rate,
+                  replay_device, export_csv});
+  const teleop::host::GuiOptions gui;  // listed in --help, refused below
+  gui.add_to(cli);
   if (!cli.parse(QCoreApplication::arguments())) {
     std::fprintf(stderr, "teleop-console: error: %s\n(see --help)\n", qPrintable(cli.errorText()));
     return 2;
   }
   if (cli.isSet(QStringLiteral("help"))) cli.showHelp(0);
   if (cli.isSet(QStringLiteral("version"))) {  // help2man format: "name version", then notices
-    std::printf("teleop-console %s\nCopyright (C) 2026 The Teleop Console developers.\n", TELEOP_VERSION);
+    std::printf("teleop-console %s\nCopyright (C) 2026 The Teleop Console developers.\n",
+                TELEOP_VERSION);
     return 0;
+  }
+  if (const QString g = gui.first_set(cli); !g.isEmpty()) {
+    std::fprintf(stderr,
+                 "teleop-console: error: --%s is a GUI option; run without --headless with a "
+                 "display (e.g. under xvfb-run)\n",
+                 qPrintable(g));
+    return 2;
   }
   QStringList command;
   for (int i = 0; i < argc; ++i) command << QString::fromLocal8Bit(argv[i]);
@@ -215,8 +201,7 @@ int main(int argc, char** argv) {
   teleop::app::HeadlessOptions opt;
   opt.scenario = cli.value(scenario);
   opt.out_dir = cli.value(out);
-  opt.sets =
-      teleop::app::run_overrides(optional_value(seed), optional_value(duration), cli.values(set));
+  opt.sets = run.overrides(cli);
   opt.plugin_dirs = cli.values(plugin_path);
   opt.quiet = cli.isSet(quiet);
   opt.record = cli.value(record);

@@ -33,15 +33,6 @@ void loop(Session& session, Sink&& sink) {
 }
 }  // namespace
 
-QStringList run_overrides(const std::optional<QString>& seed,
-                          const std::optional<QString>& duration, const QStringList& sets) {
-  QStringList out;
-  if (seed) out << QStringLiteral("seed=") + *seed;
-  if (duration) out << QStringLiteral("duration=") + *duration;
-  out << sets;
-  return out;
-}
-
 void install_interrupt_handler() {
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);

@@ -7,13 +7,11 @@
 
 #include "teleop/engine/run_writer.h"
 #include "teleop/engine/session.h"
+#include "teleop/host/run_options.h"
 
 namespace teleop::app {
 
-/// The override list of a run, in the order a single `--headless` run applies it:
-/// "seed=<seed>" (if given), "duration=<duration>" (if given), then every `--set`.
-QStringList run_overrides(const std::optional<QString>& seed,
-                          const std::optional<QString>& duration, const QStringList& sets);
+using host::run_overrides;  ///< teleop/host/run_options.h
 
 /// Installs the SIGINT/SIGTERM handler that sets the interrupt flag (idempotent).
 void install_interrupt_handler();

@@ -16,6 +16,8 @@ cli_test(bad_csv_exit_2 2 "bad_stylus.csv:3: column 'z': expected a finite numbe
          ${exe} --headless --scenario ${data}/bad_csv.yaml --out ${out}/bad_csv)
 cli_test(missing_scenario_exit_2 2 "nope.yaml: cannot open"
          ${exe} --headless --scenario ${data}/nope.yaml --out ${out}/nope)
+cli_test(gui_option_headless_exit_2 2 "--screenshot is a GUI option; run without --headless"
+         ${exe} --headless --screenshot ${out}/x.png)
 # Bad input (docs/reliability.md): exit 2, a message naming the file, line and key, no results.
 function(cli_bad name regex)
   add_test(NAME cli.bad_${name}_exit_2
