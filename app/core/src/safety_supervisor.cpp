@@ -268,6 +268,7 @@ Wrench SafetySupervisor::check_sensor(const Params& p, State& s, const Wrench& r
   // Frozen: the same bits again and again. A real sensor's noise changes the last bits every
   // sample; a noiseless simulated sensor repeats legitimately (hence off by default), and an
   // exact zero (such a sensor out of contact) never counts.
+  static_assert(sizeof(Wrench) == 6 * sizeof(double), "Wrench must have no padding for memcmp");
   const bool same = std::memcmp(&raw, &s.last_sensor, sizeof(Wrench)) == 0;
   const bool zero = raw.force.isZero(0.0) && raw.torque.isZero(0.0);
   s.frozen = same && !zero ? s.frozen + 1 : 0;
