@@ -42,16 +42,21 @@ Session::Session(const Scenario& scenario, const BlockRegistry& registry,
   ctx.resource_dir = resource_dir;
   device_ = detail::create_block<DeviceFactoryFn>(scenario, registry, BlockKind::kDevice,
                                                   scenario.device, ctx);
-  controller_ = detail::create_block<ControllerFactoryFn>(
-      scenario, registry, BlockKind::kController, scenario.controller, ctx);
   feedback_ = detail::create_block<FeedbackFactoryFn>(scenario, registry, BlockKind::kFeedback,
                                                       scenario.feedback, ctx);
-  remote_ = detail::create_block<RemoteFactoryFn>(scenario, registry, BlockKind::kRemote,
-                                                  scenario.remote, ctx);
+  // The robot side runs here only with the in-process link; over a network transport it is the
+  // remote server's (the master then never builds, e.g., a Simbody arm it would not step).
+  const bool in_process = scenario.transport.text("plugin") == "local";
+  if (in_process) {
+    controller_ = detail::create_block<ControllerFactoryFn>(
+        scenario, registry, BlockKind::kController, scenario.controller, ctx);
+    remote_ = detail::create_block<RemoteFactoryFn>(scenario, registry, BlockKind::kRemote,
+                                                    scenario.remote, ctx);
+  }
   faults_ = FaultPlan::configure(scenario.faults, scenario.rate_hz);
   if (faults_.any()) {  // fault injection (tests): decorators around the real blocks
     device_ = make_faulty_device(std::move(device_), faults_);
-    remote_ = make_faulty_remote(std::move(remote_), faults_);
+    if (remote_) remote_ = make_faulty_remote(std::move(remote_), faults_);
   }
   intended_ = device_->intended_strokes();
 
@@ -76,7 +81,7 @@ Session::Session(const Scenario& scenario, const BlockRegistry& registry,
   // The master <-> remote link: in-process by default, or a registered transport (dds).
   link_sup_ = SupervisionParams::from(scenario.transport, scenario.rate_hz);
   const std::string& transport = scenario.transport.text("plugin");
-  if (transport == "local") {
+  if (in_process) {
     endpoint_ =
         std::make_unique<RemoteEndpoint>(*controller_, *remote_, safety_p_, safety_s_, link_sup_);
     link_ = std::make_unique<LocalLink>(
@@ -91,7 +96,7 @@ Session::Session(const Scenario& scenario, const BlockRegistry& registry,
   link_->initial_state(remote_state_);
   mapping_s_ = StylusMapping::make_state(remote_state_.ee);
   safety_s_ = SafetySupervisor::make_state(remote_state_.ee);
-  controller_->reset(remote_state_.ee);
+  if (controller_) controller_->reset(remote_state_.ee);
   ctrl_out_.p_d = ctrl_out_.p_c = remote_state_.ee.p;
   ctrl_out_.q_c = remote_state_.ee.q;
   total_ticks_ = clock_.ticks(scenario.duration);
@@ -171,7 +176,7 @@ std::uint32_t Session::record_fault_events(std::int64_t k) noexcept {
 void Session::reset_safety() noexcept {
   SafetySupervisor::reset(safety_s_);
   SafetySupervisor::reset_reference(safety_s_, remote_state_.ee);
-  controller_->reset(remote_state_.ee);
+  if (controller_) controller_->reset(remote_state_.ee);
   mapping_s_.engaged = false;  // the operator re-engages: the offsets are captured anew
   if (outcome_ == Outcome::kSafetyStop) outcome_ = Outcome::kRunning;
   drain_safety_events();
