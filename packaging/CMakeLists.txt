@@ -42,34 +42,27 @@ endif()
 find_program(TELEOP_HELP2MAN help2man)
 find_program(TELEOP_GZIP gzip)
 set(manpage)
-if(TELEOP_HELP2MAN AND TELEOP_GZIP)
-  set(manpage ${gen}/teleop-console.1.gz)
-  # Run as "teleop-console" from PATH so the synopsis shows the command, not the build path;
-  # no display, so --help never tries the GUI.
-  add_custom_command(OUTPUT ${manpage}
+# teleop_man_page(EXE NAME): <gen>/EXE.1.gz from EXE --help and --version, installed in man1.
+# Run as "EXE" from PATH so the synopsis shows the command, not the build path; no display, so
+# teleop-console's --help never tries the GUI.
+function(teleop_man_page exe name)
+  set(page ${gen}/${exe}.1.gz)
+  add_custom_command(OUTPUT ${page}
     COMMAND ${CMAKE_COMMAND} -E env --unset=DISPLAY --unset=WAYLAND_DISPLAY
-            PATH=$<TARGET_FILE_DIR:teleop-console>:/usr/bin:/bin
-            ${TELEOP_HELP2MAN} --no-info --no-discard-stderr
-            --name "haptic bilateral teleoperation console"
-            --section 1 --include ${CMAKE_CURRENT_SOURCE_DIR}/teleop-console.h2m
-            --output ${gen}/teleop-console.1 teleop-console
-    COMMAND ${TELEOP_GZIP} -9nf ${gen}/teleop-console.1
-    DEPENDS teleop-console ${CMAKE_CURRENT_SOURCE_DIR}/teleop-console.h2m
-    COMMENT "Generating the man page teleop-console.1 (help2man)" VERBATIM)
-  install(FILES ${manpage} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+            PATH=$<TARGET_FILE_DIR:${exe}>:/usr/bin:/bin
+            ${TELEOP_HELP2MAN} --no-info --no-discard-stderr --name ${name}
+            --section 1 --include ${CMAKE_CURRENT_SOURCE_DIR}/${exe}.h2m
+            --output ${gen}/${exe}.1 ${exe}
+    COMMAND ${TELEOP_GZIP} -9nf ${gen}/${exe}.1
+    DEPENDS ${exe} ${CMAKE_CURRENT_SOURCE_DIR}/${exe}.h2m
+    COMMENT "Generating the man page ${exe}.1 (help2man)" VERBATIM)
+  install(FILES ${page} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  set(manpage ${manpage} ${page} PARENT_SCOPE)
+endfunction()
+if(TELEOP_HELP2MAN AND TELEOP_GZIP)
+  teleop_man_page(teleop-console "haptic bilateral teleoperation console")
   if(TARGET teleop-remote)
-    set(remote_manpage ${gen}/teleop-remote.1.gz)
-    add_custom_command(OUTPUT ${remote_manpage}
-      COMMAND ${CMAKE_COMMAND} -E env PATH=$<TARGET_FILE_DIR:teleop-remote>:/usr/bin:/bin
-              ${TELEOP_HELP2MAN} --no-info --no-discard-stderr
-              --name "robot side of a networked Teleop Console session (Cyclone DDS)"
-              --section 1 --include ${CMAKE_CURRENT_SOURCE_DIR}/teleop-remote.h2m
-              --output ${gen}/teleop-remote.1 teleop-remote
-      COMMAND ${TELEOP_GZIP} -9nf ${gen}/teleop-remote.1
-      DEPENDS teleop-remote ${CMAKE_CURRENT_SOURCE_DIR}/teleop-remote.h2m
-      COMMENT "Generating the man page teleop-remote.1 (help2man)" VERBATIM)
-    install(FILES ${remote_manpage} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
-    list(APPEND manpage ${remote_manpage})
+    teleop_man_page(teleop-remote "robot side of a networked Teleop Console session (Cyclone DDS)")
   endif()
 else()
   message(WARNING "help2man or gzip not found: packages get no man page")

@@ -14,6 +14,7 @@
 
 #include "teleop/engine/scenario.h"
 #include "teleop/host/plugin_host.h"
+#include "teleop/host/run_options.h"
 #include "teleop/host/scenario_paths.h"
 #include "teleop/net/dds.h"
 
@@ -38,24 +39,18 @@ int main(int argc, char** argv) {
       "SIGTERM, or --seconds. Exit codes: 0 stopped, 2 bad input or DDS setup failure."));
   cli.addHelpOption();
   cli.addVersionOption();
-  const QCommandLineOption scenario_opt(
-      QStringLiteral("scenario"),
-      QStringLiteral("Scenario YAML file, or a bare name looked up like teleop-console does."),
-      QStringLiteral("FILE"));
-  const QCommandLineOption set_opt(QStringLiteral("set"),
-                                   QStringLiteral("Override a scenario key. Repeatable."),
-                                   QStringLiteral("key.path=value"));
-  const QCommandLineOption out_opt(
-      QStringLiteral("out"), QStringLiteral("Write remote_log.csv and remote_events.jsonl here."),
-      QStringLiteral("DIR"));
+  // The options it shares with teleop-console, declared once (teleop/host/run_options.h).
+  const teleop::host::RunOptions run;
+  const QCommandLineOption& scenario_opt = run.scenario;
+  const QCommandLineOption& set_opt = run.set;
+  const QCommandLineOption& plugin_opt = run.plugin_path;
+  QCommandLineOption out_opt = run.out;
+  out_opt.setDescription(QStringLiteral("Write remote_log.csv and remote_events.jsonl here."));
+  QCommandLineOption quiet_opt = run.quiet;
+  quiet_opt.setDescription(QStringLiteral("No start and summary lines."));
   const QCommandLineOption seconds_opt(QStringLiteral("seconds"),
                                        QStringLiteral("Stop after S seconds (default: never)."),
                                        QStringLiteral("S"));
-  const QCommandLineOption plugin_opt(QStringLiteral("plugin-path"),
-                                      QStringLiteral("Extra plugin folder. Repeatable."),
-                                      QStringLiteral("DIR"));
-  const QCommandLineOption quiet_opt(QStringLiteral("quiet"),
-                                     QStringLiteral("No start and summary lines."));
   cli.addOptions({scenario_opt, set_opt, out_opt, seconds_opt, plugin_opt, quiet_opt});
   if (!cli.parse(app.arguments())) {
     std::fprintf(stderr, "teleop-remote: %s (see --help)\n", qPrintable(cli.errorText()));
