@@ -11,6 +11,7 @@
 #include "run_loop.h"
 #include "teleop/core/contact_classifier.h"
 #include "teleop/core/mapping.h"
+#include "teleop/core/passivity.h"
 #include "teleop/core/tremor_filter.h"
 #include "teleop/engine/fault_injection.h"
 #include "teleop/engine/run_writer.h"
@@ -204,6 +205,10 @@ int print_parameter_reference(const QStringList& plugin_dirs) {
               "Master <-> remote link: transport, channel emulation, link supervision, DDS "
               "(docs/network.md).",
               transport_param_table());
+  print_table("`passivity:`",
+              "Time-domain passivity on the feedback path: Ryu-Hannaford PO/PC or the "
+              "energy-exchange TDPA (docs/network.md).",
+              Passivity::param_table());
   for (const auto* e : registry.entries()) {
     print_table("`" + std::string(to_string(e->info.kind)) + ": { plugin: " + e->info.id + " }`",
                 e->info.description + " (version " + e->info.version + ")", e->info.params);

@@ -21,12 +21,14 @@ SupervisionParams SupervisionParams::from(const ParamValues& t, int rate_hz) {
 RemoteEndpoint::RemoteEndpoint(Controller& controller, Remote& remote,
                                const SafetySupervisor::Params& safety,
                                SafetySupervisor::State& safety_state,
-                               const SupervisionParams& sup) noexcept
+                               const SupervisionParams& sup,
+                               const Passivity::Params& passivity) noexcept
     : controller_(&controller),
       remote_(&remote),
       safety_p_(safety),
       safety_s_(&safety_state),
-      sup_(sup) {
+      sup_(sup),
+      pass_p_(passivity) {
   remote_->initial_state(state_);
   ctrl_.p_d = ctrl_.p_c = state_.ee.p;
   ctrl_.q_c = state_.ee.q;
@@ -56,9 +58,16 @@ std::unique_ptr<RemoteEndpoint> RemoteEndpoint::create(const Scenario& sc,
   } catch (const ConfigError& ex) {
     throw ScenarioError(sc.source_file, 0, 0, "safety", ex.what());
   }
+  Passivity::Params passivity;
+  try {
+    passivity = Passivity::configure(sc.passivity, sc.rate_hz, Passivity::Side::kRemote);
+  } catch (const ConfigError& ex) {
+    throw ScenarioError(sc.source_file, 0, 0, "passivity", ex.what());
+  }
   auto own_safety = std::make_unique<SafetySupervisor::State>(SafetySupervisor::make_state(s0.ee));
   auto ep = std::make_unique<RemoteEndpoint>(*controller, *remote, safety, *own_safety,
-                                             SupervisionParams::from(sc.transport, sc.rate_hz));
+                                             SupervisionParams::from(sc.transport, sc.rate_hz),
+                                             passivity);
   ep->own_safety_ = std::move(own_safety);
   ep->own_controller_ = std::move(controller);
   ep->own_remote_ = std::move(remote);
@@ -73,12 +82,15 @@ void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePack
     ++bad_;
     cmd = nullptr;
   }
+  bool realign = false;
   if (cmd) {
     // A new engagement epoch re-aligns the controller on the measured pose (nothing jumps).
     if (have_master_ ? cmd->engage_epoch != last_.engage_epoch : cmd->engage_epoch != 0) {
       controller_->reset(state_.ee);
       stopped_ = false;
+      realign = true;
     }
+    Passivity::receive(pass_p_, pass_s_, cmd->energy_in);
     last_ = *cmd;
     have_master_ = true;
     age_ = 0;
@@ -101,7 +113,17 @@ void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePack
   // workspace box, rate limit). A latched protective stop holds the robot.
   const double sensed = state_.sensor.force.norm();
   const Wrench sensor = SafetySupervisor::check_sensor(safety_p_, *safety_s_, state_.sensor);
-  ControllerInputs cin{last_.p_h, last_.q_h, sensor, state_.ee.q};
+  // Passivity (tdpa): the reference step is limited to the energy the master sent; the exerted
+  // force is the controller's last compensated reading (the reaction on the tool, negated).
+  Vec3 p_ref = last_.p_h;
+  if (pass_p_.mode == Passivity::Mode::kTdpa) {
+    if (stopped_ || realign) {
+      Passivity::realign(pass_s_, p_ref);
+    } else {
+      p_ref = Passivity::step_remote(pass_p_, pass_s_, p_ref, -ctrl_.force_base);
+    }
+  }
+  ControllerInputs cin{p_ref, last_.q_h, sensor, state_.ee.q};
   controller_->step(cin, ctrl_);
   const bool stop = SafetySupervisor::hold(*safety_s_);
   const Pose safe_cmd =
@@ -118,6 +140,9 @@ void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePack
   out.sensed_force = sensed;
   out.safety_stop = stop;
   out.status = (holding ? kRemoteHolding : 0u) | (stopped_ ? kRemoteStopped : 0u);
+  out.energy_in = pass_s_.e_in;
+  out.energy_obs = Passivity::observed(pass_s_);
+  out.energy_diss = pass_s_.e_diss;
 }
 
 }  // namespace teleop

@@ -59,9 +59,14 @@ bool finite_pose(const Vec3& p, const Quat& q) {
   if (p.cwiseAbs().maxCoeff() > 100.0) return false;  // 100 m: no robot reaches that
   return std::abs(q.norm() - 1.0) < 1e-3;
 }
+
+// A cumulative energy: finite, >= 0 and below kMaxPacketEnergy (NaN fails both comparisons).
+bool plausible_energy(double e) { return e >= 0.0 && e <= kMaxPacketEnergy; }
 }  // namespace
 
-bool plausible(const MasterPacket& p) noexcept { return finite_pose(p.p_h, p.q_h); }
+bool plausible(const MasterPacket& p) noexcept {
+  return finite_pose(p.p_h, p.q_h) && plausible_energy(p.energy_in);
+}
 
 bool plausible(const RemotePacket& p) noexcept {
   const ControllerOutputs& c = p.ctrl;
@@ -72,6 +77,9 @@ bool plausible(const RemotePacket& p) noexcept {
   const double kMaxForce = 1e5;  // N
   for (const Vec3* f : {&c.force_ee, &c.force_base, &s.sensor.force, &s.sensor.torque})
     if (!f->allFinite() || f->cwiseAbs().maxCoeff() > kMaxForce) return false;
+  if (!plausible_energy(p.energy_in) || !plausible_energy(p.energy_diss) ||
+      !(std::abs(p.energy_obs) <= kMaxPacketEnergy))
+    return false;
   return std::isfinite(p.sensed_force) && p.state.joint_count >= 0 &&
          p.state.joint_count <= RemoteState::kMaxJoints;
 }

@@ -102,6 +102,19 @@ const std::vector<std::string>& log_columns() {
   return cols;
 }
 
+const std::vector<std::string>& log_columns(bool passivity) {
+  static const std::vector<std::string> with = [] {
+    std::vector<std::string> c = log_columns();
+    for (const char* n : kPassivityColumns) c.emplace_back(n);
+    return c;
+  }();
+  return passivity ? with : log_columns();
+}
+
+static bool passivity_on(const Scenario& s) {
+  return s.passivity.contains("mode") && s.passivity.text("mode") != "off";
+}
+
 CsvFile::CsvFile(const std::string& path, const std::string& header)
     : path_(path), buf_(kBufferBytes + 256) {
   f_ = std::fopen(path.c_str(), "wb");
@@ -189,7 +202,8 @@ RunWriter::RunWriter(const std::string& out_dir, const Scenario& scenario)
         if (ec) throw std::runtime_error(out_dir + ": cannot create output directory: " + ec.message());
         return out_dir;
       }()),
-      log_((fs::path(dir_) / "log.csv").string(), join(log_columns())),
+      passivity_(passivity_on(scenario)),
+      log_((fs::path(dir_) / "log.csv").string(), join(log_columns(passivity_))),
       trace_((fs::path(dir_) / "trace.csv").string(), "t,x,y,normal_force_N") {
   write_text(fs::path(dir_) / "scenario.resolved.yaml", to_yaml(scenario));
 }
@@ -201,7 +215,12 @@ void RunWriter::add(const TickRecord& r) noexcept {
   for (auto s : r.sat) log_.integer(s);
   log_.integer(r.contact_state);
   log_.integer(r.engaged);
-  log_.integer(r.events, true);
+  log_.integer(r.events, !passivity_);
+  if (passivity_) {
+    for (double x : {r.e_in, r.e_out, r.e_obs, r.e_diss, r.alpha, r.e_obs_remote})
+      log_.number(x);
+    log_.number(r.e_diss_remote, true);
+  }
   handwriting_.add(r);
   if (sink_ != nullptr) sink_->add(r);
   if (r.normal_force > kTraceForceThreshold) {
@@ -239,6 +258,16 @@ std::string metrics_json(const Session& session, double wall_seconds,
   field("max_rendered_force_N", num(m.max_rendered_N));
   field("mean_rendered_force_in_contact_N", num(m.mean_rendered_contact_N));
   field("saturation_activations", std::to_string(m.saturation_activations));
+  if (session.passivity_params().mode != Passivity::Mode::kOff) {
+    const PassivitySummary& ps = session.passivity_summary();
+    field("passivity_mode", json_string(Passivity::to_string(session.passivity_params().mode)));
+    field("passivity_min_E_obs_J", num(ps.min_e_obs));
+    field("passivity_E_diss_J", num(ps.e_diss));
+    field("passivity_E_in_J", num(session.passivity_state().e_in));
+    field("passivity_E_out_J", num(session.passivity_state().e_out));
+    field("passivity_min_E_obs_remote_J", num(ps.min_e_obs_remote));
+    field("passivity_E_diss_remote_J", num(ps.e_diss_remote));
+  }
   if (hw != nullptr && hw->available) {
     field("hw_intended_strokes", std::to_string(hw->intended_strokes));
     field("hw_written_segments", std::to_string(hw->written_segments));

@@ -10,6 +10,7 @@
 
 #include "teleop/core/contact_classifier.h"
 #include "teleop/core/mapping.h"
+#include "teleop/core/passivity.h"
 #include "teleop/core/safety_supervisor.h"
 #include "teleop/core/tremor_filter.h"
 #include "teleop/engine/remote_link.h"
@@ -266,7 +267,8 @@ Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
   if (!root.IsMap()) fail(src, root, "", "expected a map of scenario sections");
   static const std::vector<std::string> kSections = {
       "name",       "description", "duration", "rate_hz", "seed",   "device",  "mapping",  "filter",
-      "controller", "feedback",    "remote",   "contact", "safety", "faults",  "metrics", "transport"};
+      "controller", "feedback",    "remote",   "contact", "safety", "faults",  "metrics", "transport",
+      "passivity"};
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();
     if (std::find(kSections.begin(), kSections.end(), k) == kSections.end()) {
@@ -303,6 +305,7 @@ Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
   s.faults = read_fixed(src, root, "faults", faults_param_table(), base_dir);
   s.metrics = read_fixed(src, root, "metrics", metrics_param_table(), base_dir);
   s.transport = read_fixed(src, root, "transport", transport_param_table(), base_dir);
+  s.passivity = read_fixed(src, root, "passivity", Passivity::param_table(), base_dir);
   if (const auto ids = transport_ids();
       std::find(ids.begin(), ids.end(), s.transport.text("plugin")) == ids.end()) {
     std::string list;

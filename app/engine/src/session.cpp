@@ -73,12 +73,23 @@ Session::Session(const Scenario& scenario, const BlockRegistry& registry,
   mc.axis = scenario.metrics.text("axis")[0] - 'x';
   metrics_ = MetricsAccumulator(mc);
 
+  // Time-domain passivity (off by default: nothing below runs and the logs are unchanged).
+  Passivity::Params remote_pass;
+  try {
+    pass_p_ = Passivity::configure(scenario.passivity, scenario.rate_hz, Passivity::Side::kMaster);
+    remote_pass =
+        Passivity::configure(scenario.passivity, scenario.rate_hz, Passivity::Side::kRemote);
+  } catch (const ConfigError& ex) {
+    throw ScenarioError(scenario.source_file, 0, 0, "passivity", ex.what());
+  }
+
   // The master <-> remote link: in-process by default, or a registered transport (dds).
   link_sup_ = SupervisionParams::from(scenario.transport, scenario.rate_hz);
   const std::string& transport = scenario.transport.text("plugin");
   if (transport == "local") {
     endpoint_ =
-        std::make_unique<RemoteEndpoint>(*controller_, *remote_, safety_p_, safety_s_, link_sup_);
+        std::make_unique<RemoteEndpoint>(*controller_, *remote_, safety_p_, safety_s_, link_sup_,
+                                         remote_pass);
     link_ = std::make_unique<LocalLink>(
         *endpoint_, channel_params(scenario.transport, scenario.rate_hz, true),
         channel_params(scenario.transport, scenario.rate_hz, false), scenario.seed);
@@ -219,6 +230,7 @@ void Session::tick(TickRecord& out) noexcept {
   link_cmd_.q_h = q_h;
   link_cmd_.engaged = mout.engaged;
   link_cmd_.engage_epoch = engage_epoch_;
+  if (pass_p_.mode == Passivity::Mode::kTdpa) link_cmd_.energy_in = pass_s_.e_in;
   bool fresh = link_->exchange(k, link_cmd_, link_reply_);
   if (fresh && !plausible(link_reply_)) {
     fresh = false;
@@ -272,7 +284,11 @@ void Session::tick(TickRecord& out) noexcept {
     fin.device_force_limit = device_->force_limit();
     feedback_->step(fin, fout);
   }
+  // Passivity sits between the feedback and the safety caps: the controller's damper is part of
+  // the force the caps bound, and the observer books the force actually rendered.
+  if (pass_p_.mode != Passivity::Mode::kOff) step_passivity(fresh, fout, out);
   fout.force_device = SafetySupervisor::limit_force(safety_p_, safety_s_, fout.force_device);
+  last_rendered_ = fout.force_device;
   device_->write(fout.force_device);
   events |= drain_safety_events();  // safety: this tick's events to the audit log
 
@@ -304,6 +320,29 @@ void Session::tick(TickRecord& out) noexcept {
   out.m_ee = v3(remote_state_.sensor.torque);
   metrics_.add(out, activations);
   ++next_tick_;
+}
+
+// Master port of the passivity scheme: the remote's input energy (tdpa) raises the budget, the
+// observer books the last tick, the controller damps the candidate force if needed.
+void Session::step_passivity(bool fresh, FeedbackOutputs& fout, TickRecord& out) noexcept {
+  if (fresh) {
+    Passivity::receive(pass_p_, pass_s_, link_reply_.energy_in);
+    remote_e_obs_ = link_reply_.energy_obs;
+    remote_e_diss_ = link_reply_.energy_diss;
+  }
+  fout.force_device = Passivity::step_master(
+      pass_p_, pass_s_, {last_sample_.stylus.p, last_rendered_, fout.force_device});
+  out.e_in = pass_s_.e_in;
+  out.e_out = pass_s_.e_out;
+  out.e_obs = Passivity::observed(pass_s_);
+  out.e_diss = pass_s_.e_diss;
+  out.alpha = pass_s_.alpha;
+  out.e_obs_remote = remote_e_obs_;
+  out.e_diss_remote = remote_e_diss_;
+  pass_sum_.min_e_obs = std::min(pass_sum_.min_e_obs, out.e_obs);
+  pass_sum_.e_diss = out.e_diss;
+  pass_sum_.min_e_obs_remote = std::min(pass_sum_.min_e_obs_remote, remote_e_obs_);
+  pass_sum_.e_diss_remote = remote_e_diss_;
 }
 
 // Master-side link supervision: stale samples => zero force (the feedback is skipped); more

@@ -146,6 +146,7 @@ void to_msg(const MasterPacket& p, CommandMsg& m) noexcept {
   m.send_time_ns = p.send_time_ns;
   m.engage_epoch = p.engage_epoch;
   m.engaged = p.engaged;
+  m.energy_in = p.energy_in;
 }
 
 void from_msg(const CommandMsg& m, MasterPacket& p) noexcept {
@@ -155,6 +156,7 @@ void from_msg(const CommandMsg& m, MasterPacket& p) noexcept {
   p.send_time_ns = m.send_time_ns;
   p.engage_epoch = m.engage_epoch;
   p.engaged = m.engaged;
+  p.energy_in = m.energy_in;
 }
 
 void to_msg(const RemotePacket& p, FeedbackMsg& m) noexcept {
@@ -189,6 +191,9 @@ void to_msg(const RemotePacket& p, FeedbackMsg& m) noexcept {
   for (int i = 0; i < RemoteState::kMaxJoints; ++i)
     m.joints[i] = s.joint_positions[static_cast<size_t>(i)];
   m.joint_count = s.joint_count;
+  m.energy_in = p.energy_in;
+  m.energy_obs = p.energy_obs;
+  m.energy_diss = p.energy_diss;
 }
 
 void from_msg(const FeedbackMsg& m, RemotePacket& p) noexcept {
@@ -223,6 +228,9 @@ void from_msg(const FeedbackMsg& m, RemotePacket& p) noexcept {
   for (int i = 0; i < RemoteState::kMaxJoints; ++i)
     s.joint_positions[static_cast<size_t>(i)] = m.joints[i];
   s.joint_count = m.joint_count;
+  p.energy_in = m.energy_in;
+  p.energy_obs = m.energy_obs;
+  p.energy_diss = m.energy_diss;
 }
 
 void desired_pose_msg(const MasterPacket& p, PoseStampedMsg& m) noexcept {

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "teleop/core/passivity.h"
 #include "teleop/core/safety_supervisor.h"
 #include "teleop/engine/remote_link.h"
 
@@ -27,8 +28,10 @@ class RemoteEndpoint {
   /// Borrows blocks and the safety supervisor's state owned elsewhere (the in-process Session,
   /// which calls SafetySupervisor::begin_tick and drains the events; the endpoint runs the
   /// remote-side checks: F/T sanity, force limit, protective hold, command checks).
+  /// `passivity` is the remote port's scheme (tdpa: the reference is energy-limited).
   RemoteEndpoint(Controller& controller, Remote& remote, const SafetySupervisor::Params& safety,
-                 SafetySupervisor::State& safety_state, const SupervisionParams& sup) noexcept;
+                 SafetySupervisor::State& safety_state, const SupervisionParams& sup,
+                 const Passivity::Params& passivity = {}) noexcept;
   /// Creates its own controller and remote from `scenario` (the remote server). Throws
   /// ScenarioError naming the section when a factory rejects its parameters.
   static std::unique_ptr<RemoteEndpoint> create(const Scenario& scenario,
@@ -50,6 +53,8 @@ class RemoteEndpoint {
   const SafetySupervisor::State& safety_state() const noexcept { return *safety_s_; }
   /// Ticks since the last accepted master packet.
   std::int64_t age() const noexcept { return age_; }
+  /// The remote port's passivity books (tdpa).
+  const Passivity::State& passivity_state() const noexcept { return pass_s_; }
 
  private:
   std::unique_ptr<Controller> own_controller_;
@@ -68,6 +73,8 @@ class RemoteEndpoint {
   std::int64_t bad_ = 0;
   bool have_master_ = false;
   bool stopped_ = false;
+  Passivity::Params pass_p_;
+  Passivity::State pass_s_;
 };
 
 }  // namespace teleop

@@ -27,6 +27,9 @@ struct MasterPacket {
   Quat q_h = Quat::Identity();     ///< filtered desired orientation, R_b
   bool engaged = false;            ///< teleoperation engaged on the master
   std::uint32_t engage_epoch = 0;  ///< +1 at every engagement: the remote re-aligns on a change
+  /// Passivity (tdpa): cumulative energy that entered the network at the master port (J, >= 0;
+  /// cumulative so a lost packet costs nothing). 0 when passivity is off.
+  double energy_in = 0.0;
 };
 
 /// Remote -> master, once per remote tick.
@@ -41,6 +44,10 @@ struct RemotePacket {
   double sensed_force = 0.0;             ///< |F/T force| the safety check saw this tick (N)
   bool safety_stop = false;              ///< the sensed force exceeded safety.force_limit
   std::uint32_t status = 0;              ///< RemoteLinkStatus bits
+  /// Passivity (tdpa), remote port, cumulative (J, remote units; all 0 when passivity is off):
+  double energy_in = 0.0;    ///< energy that entered the network at the remote port (>= 0)
+  double energy_obs = 0.0;   ///< the remote observer: kappa * master input received - output
+  double energy_diss = 0.0;  ///< energy the remote passivity controller withheld (>= 0)
 };
 
 /// Bits of RemotePacket::status.
@@ -90,7 +97,12 @@ class RemoteLink {
 /// Parameter table of the `transport:` scenario section (plugin, channel emulation, dds).
 ParamTable transport_param_table();
 
-/// Non-finite or out-of-range checks applied by the receiving side; false drops the packet.
+/// Largest plausible cumulative energy in a packet (J): a run of hours at tens of watts stays
+/// far below it.
+inline constexpr double kMaxPacketEnergy = 1e6;
+
+/// Non-finite or out-of-range checks applied by the receiving side; false drops the packet
+/// (energies must be finite, the cumulative ones in [0, kMaxPacketEnergy]).
 bool plausible(const MasterPacket& p) noexcept;
 bool plausible(const RemotePacket& p) noexcept;
 

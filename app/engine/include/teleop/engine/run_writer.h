@@ -70,6 +70,7 @@ class RunWriter {
 
  private:
   std::string dir_;
+  bool passivity_ = false;  ///< the passivity columns are written (passivity.mode != off)
   CsvFile log_;
   CsvFile trace_;
   HandwritingRecorder handwriting_;
@@ -79,6 +80,14 @@ class RunWriter {
 
 /// Column names of log.csv, in order.
 const std::vector<std::string>& log_columns();
+
+/// Columns appended to log.csv when passivity is on (TickRecord::e_in ... e_diss_remote; J,
+/// alpha in N s/m).
+inline constexpr const char* kPassivityColumns[] = {
+    "E_in", "E_out", "E_obs", "E_diss", "alpha", "E_obs_remote", "E_diss_remote"};
+
+/// log_columns() followed by kPassivityColumns when `passivity`.
+const std::vector<std::string>& log_columns(bool passivity);
 
 /// The run's metrics.json text; the hw_* handwriting figures are included when `hw` is given and
 /// available.

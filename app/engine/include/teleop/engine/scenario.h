@@ -45,6 +45,7 @@ struct Scenario {
   PluginSection device, controller, feedback, remote;
   ParamValues mapping, filter, contact, safety, faults, metrics;
   ParamValues transport;  ///< master <-> remote link (transport_param_table(), remote_link.h)
+  ParamValues passivity;  ///< time-domain passivity on the loop (Passivity::param_table())
 };
 
 /// Parameter tables of the fixed (non-plugin) sections.

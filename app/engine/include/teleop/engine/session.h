@@ -13,6 +13,7 @@
 #include "teleop/core/contact_classifier.h"
 #include "teleop/core/mapping.h"
 #include "teleop/core/orientation_filter.h"
+#include "teleop/core/passivity.h"
 #include "teleop/core/safety_supervisor.h"
 #include "teleop/core/tremor_filter.h"
 #include "teleop/engine/fault_injection.h"
@@ -37,6 +38,14 @@ struct SessionEventRecord {
   double value = 0.0;      ///< e.g. the force that tripped a limit
   /// For safety kinds the SafetyCheck, for fault kinds the FaultKind; 0 otherwise.
   std::uint8_t detail = 0;
+};
+
+/// Passivity figures of a run (metrics.json when passivity is on).
+struct PassivitySummary {
+  double min_e_obs = 0.0;         ///< lowest master observer energy (J)
+  double e_diss = 0.0;            ///< total energy dissipated by the master controller (J)
+  double min_e_obs_remote = 0.0;  ///< tdpa: lowest remote observer energy received (J)
+  double e_diss_remote = 0.0;     ///< tdpa: total energy the remote controller withheld (J)
 };
 
 /// The blocks of one run and their wiring.
@@ -90,6 +99,13 @@ class Session {
   /// Ticks since the last fresh remote packet (0 when it arrived this tick).
   std::int64_t link_age() const noexcept { return link_age_; }
 
+  /// The master port's passivity parameters (mode kOff unless the scenario turns it on).
+  const Passivity::Params& passivity_params() const noexcept { return pass_p_; }
+  /// The master port's energy books.
+  const Passivity::State& passivity_state() const noexcept { return pass_s_; }
+  /// Lowest observer energies and total dissipation so far.
+  const PassivitySummary& passivity_summary() const noexcept { return pass_sum_; }
+
  private:
   void record_event(std::uint32_t kind, double value, std::uint8_t detail = 0) noexcept;
   /// Moves the supervisor's events of this tick into the event buffer; returns their bits.
@@ -141,6 +157,14 @@ class Session {
   std::uint32_t link_flags_ = 0;  ///< latched LinkEvent bits of the current outage
   bool link_block_ = false;       ///< after a controlled stop: engaged input forced off
   bool link_up_ = false;          ///< a remote packet arrived at least once
+
+  // Time-domain passivity, master port (passivity.h); the remote port is in RemoteEndpoint.
+  void step_passivity(bool fresh, FeedbackOutputs& fout, TickRecord& out) noexcept;
+  Passivity::Params pass_p_;
+  Passivity::State pass_s_;
+  Vec3 last_rendered_ = Vec3::Zero();  ///< force written to the device last tick
+  double remote_e_obs_ = 0.0, remote_e_diss_ = 0.0;
+  PassivitySummary pass_sum_;
 };
 
 }  // namespace teleop

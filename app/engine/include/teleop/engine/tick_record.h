@@ -34,6 +34,14 @@ struct TickRecord {
   std::array<double, 4> q_ee{0, 0, 0, 1};      ///< measured end-effector orientation, R_b
   std::array<double, 4> q_c{0, 0, 0, 1};       ///< commanded orientation, R_b
   V3 m_ee{};  ///< raw wrist F/T torque, sensor (= end-effector) frame R_e (N m)
+  // Time-domain passivity (`passivity:` section, docs/network.md); all 0 when it is off.
+  double e_in = 0.0;    ///< master port: cumulative energy into the network (J)
+  double e_out = 0.0;   ///< master port: cumulative energy out of the network to the operator (J)
+  double e_obs = 0.0;   ///< master observer: budget - e_out (J); >= 0 means passive
+  double e_diss = 0.0;  ///< master passivity controller: cumulative dissipated energy (J)
+  double alpha = 0.0;   ///< master passivity controller: damping this tick (N s/m)
+  double e_obs_remote = 0.0;   ///< tdpa remote observer, newest received (J, remote units)
+  double e_diss_remote = 0.0;  ///< tdpa remote controller: cumulative withheld energy (J)
 };
 
 /// Session-level bits of TickRecord::events (above the RemoteEvent bits).
