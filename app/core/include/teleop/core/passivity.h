@@ -40,7 +40,7 @@ class Passivity {
     Mode mode = Mode::kOff;
     Side side = Side::kMaster;
     double dt = 1e-3;            ///< s, one tick
-    double max_damping = 200.0;  ///< N s/m, cap of the master PC's damping alpha
+    double max_damping = 50.0;  ///< N s/m, cap of the master PC's damping alpha
     double max_force = 10.0;     ///< N, cap of the master PC's damping force |alpha v|
     double min_velocity = 1e-4;  ///< m/s, no damping below this stylus speed (alpha ~ 1/|v|^2)
     /// Low-pass gain of the stylus velocity the PC uses, dt / (tau + dt): an encoder's counts
