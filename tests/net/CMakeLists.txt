@@ -4,7 +4,8 @@ add_executable(net_tests
   net_test_util.cpp
   channel_test.cpp
   local_link_test.cpp
-  supervision_test.cpp)
+  supervision_test.cpp
+  passivity_link_test.cpp)
 target_link_libraries(net_tests PRIVATE
   teleop_engine teleop_replay teleop_ideal_point teleop_admittance
   teleop_feedback_measured_cosh teleop_feedback_virtual_spring_damper teleop_feedback_none
