@@ -35,3 +35,16 @@ if(TARGET teleop-remote)
   target_include_directories(net_rtt_bench PRIVATE ${PROJECT_SOURCE_DIR}/app/net/src)
   target_link_libraries(net_rtt_bench PRIVATE teleop_net teleop_net_types)
 endif()
+
+# Issue #7's passivity test: scenario B (Simbody) over 50 ms + 50 ms with 10% loss, passivity
+# off, po_pc and tdpa (docs/network.md#time-domain-passivity).
+if(TARGET remote_simbody_arm)
+  foreach(mode off po_pc tdpa)
+    add_test(NAME net.passivity_scenario_b_${mode}
+             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:teleop-console>
+                     -DSCENARIO=${PROJECT_SOURCE_DIR}/resources/scenarios/B-virtual-feedback.yaml
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/passivity_b_${mode} -DMODE=${mode}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_passivity.cmake)
+    set_tests_properties(net.passivity_scenario_b_${mode} PROPERTIES LABELS "net;sim" TIMEOUT 60)
+  endforeach()
+endif()
