@@ -94,6 +94,8 @@ void configure_plots(PlotPanel* plots, const Scenario& sc) {
   }
   plots->configure(axis_index(sc), n, point, nd, metric_value(sc, "human_mean_N", -7.25),
                    metric_value(sc, "human_peak_N", -12.16));
+  const bool passivity = sc.passivity.contains("mode") && sc.passivity.text("mode") != "off";
+  plots->set_passivity(passivity, passivity ? sc.passivity.scalar("power_scale") : 1.0);
 }
 
 }  // namespace

@@ -62,6 +62,14 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   p_d_ = line(pos_, QStringLiteral("p_d"), QColor(230, 120, 0));
   p_c_ = line(pos_, QStringLiteral("p_c"), QColor(20, 140, 60));
   sat_force_->removeFromLegend();
+  energy_ = new QCustomPlot(this);
+  energy_->setObjectName(QStringLiteral("energyPlot"));
+  style_plot(energy_, QStringLiteral("energy (J)"));
+  energy_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
+  e_obs_ = line(energy_, QStringLiteral("E_obs master (>= 0: passive)"), QColor(20, 90, 200));
+  e_diss_ = line(energy_, QStringLiteral("E_diss master PC"), QColor(200, 40, 40));
+  e_obs_remote_ = line(energy_, QStringLiteral("E_obs remote / kappa (tdpa)"), QColor(20, 140, 60));
+  energy_->setVisible(false);
   force_->yAxis->setRange(-16, 4);
   force_->xAxis->setRange(0, kWindow);
   pos_->xAxis->setRange(0, kWindow);
@@ -91,6 +99,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   layout->addLayout(buttons);
   layout->addWidget(force_, 3);
   layout->addWidget(pos_, 2);
+  layout->addWidget(energy_, 2);
   configure(2, {0, 0, 1}, {0, 0, 0}, {0, 0, 1}, -7.25, -12.16);
 }
 
@@ -147,14 +156,23 @@ void PlotPanel::configure(int axis, const V3& normal, const V3& point, const V3&
   clear();
 }
 
+void PlotPanel::set_passivity(bool on, double power_scale) {
+  passivity_ = on;
+  kappa_ = power_scale > 0.0 ? power_scale : 1.0;
+  energy_->setVisible(on);
+  clear();
+}
+
 void PlotPanel::clear() {
-  for (QCPGraph* g : {f_contact_, f_device_, sat_force_, sat_pos_, p_h_, p_d_, p_c_})
+  for (QCPGraph* g : {f_contact_, f_device_, sat_force_, sat_pos_, p_h_, p_d_, p_c_, e_obs_,
+                      e_diss_, e_obs_remote_})
     g->data()->clear();
   history_.clear();
   last_t_ = 0.0;
   last_sat_ = 0.0;
   force_->xAxis->setRange(0, kWindow);
   pos_->xAxis->setRange(0, kWindow);
+  energy_->xAxis->setRange(0, kWindow);
   dirty_ = true;
   refresh();
 }
@@ -176,6 +194,11 @@ void PlotPanel::add(const TickRecord& r) {
   p_h_->addData(r.t, along(r.p_h));
   p_d_->addData(r.t, along(r.p_d));
   p_c_->addData(r.t, along(r.p_c));
+  if (passivity_) {
+    e_obs_->addData(r.t, r.e_obs);
+    e_diss_->addData(r.t, r.e_diss);
+    e_obs_remote_->addData(r.t, r.e_obs_remote / kappa_);
+  }
   dirty_ = true;
 }
 
@@ -190,7 +213,8 @@ void PlotPanel::refresh() {
   if (paused_ || !dirty_) return;
   dirty_ = false;
   const double t0 = std::max(0.0, last_t_ - kWindow);
-  for (QCPGraph* g : {f_contact_, f_device_, sat_force_, sat_pos_, p_h_, p_d_, p_c_}) {
+  for (QCPGraph* g : {f_contact_, f_device_, sat_force_, sat_pos_, p_h_, p_d_, p_c_, e_obs_,
+                      e_diss_, e_obs_remote_}) {
     g->data()->removeBefore(t0 - 0.5);
   }
   if (!sat_force_->data()->isEmpty()) {  // extend the current saturation state to now
@@ -210,10 +234,32 @@ void PlotPanel::refresh() {
     const double pad = std::max(1e-3, 0.1 * pr.size());
     pos_->yAxis->setRange(pr.lower - pad, pr.upper + pad);
   }
+  if (passivity_) {
+    energy_->xAxis->setRange(t0, t0 + kWindow);
+    bool any = false;
+    QCPRange er = e_obs_->data()->valueRange(any);
+    for (QCPGraph* g : {e_diss_, e_obs_remote_}) {
+      bool f2 = false;
+      const QCPRange r2 = g->data()->valueRange(f2);
+      if (!f2) continue;
+      if (any) {
+        er.expand(r2);
+      } else {
+        er = r2;
+        any = true;
+      }
+    }
+    if (any) {
+      er.expand(0.0);
+      const double pad = std::max(1e-6, 0.1 * er.size());
+      energy_->yAxis->setRange(er.lower - pad, er.upper + pad);
+    }
+  }
   QElapsedTimer timer;
   timer.start();
   force_->replot(QCustomPlot::rpQueuedRefresh);
   pos_->replot(QCustomPlot::rpQueuedRefresh);
+  if (passivity_) energy_->replot(QCustomPlot::rpQueuedRefresh);
   const double ms = timer.nsecsElapsed() * 1e-6;
   replot_ms_ = replot_ms_ == 0.0 ? ms : 0.9 * replot_ms_ + 0.1 * ms;
 }
@@ -221,6 +267,7 @@ void PlotPanel::refresh() {
 bool PlotPanel::export_png(const QString& path) {
   force_->replot();
   pos_->replot();
+  if (passivity_) energy_->replot();
   return grab().save(path, "PNG");
 }
 

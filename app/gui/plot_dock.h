@@ -1,7 +1,8 @@
 #pragma once
 /// \file Live plots (QCustomPlot): board-normal contact force with the freehand reference band,
-/// rendered device force, p_h / p_d / p_c on the normal axis, saturation shading. 10 s rolling
-/// window repainted at 30 Hz; pause, PNG and CSV export of the visible window.
+/// rendered device force, p_h / p_d / p_c on the normal axis, saturation shading, and with
+/// time-domain passivity on the observer and dissipated energies. 10 s rolling window repainted
+/// at 30 Hz; pause, PNG and CSV export of the visible window.
 #include <QWidget>
 #include <deque>
 
@@ -24,6 +25,9 @@ class PlotPanel : public QWidget {
   /// normal in the device frame (for f_h) and the freehand reference figures (N).
   void configure(int axis, const V3& normal, const V3& point, const V3& device_normal,
                  double human_mean, double human_peak);
+  /// Shows the energy plot (observer and dissipated energies) when passivity is on; the remote
+  /// observer is drawn divided by `power_scale` (kappa) so both sides share the master's units.
+  void set_passivity(bool on, double power_scale = 1.0);
   /// Removes all data.
   void clear();
   /// Appends one record (cheap; decimated to 500 Hz for drawing).
@@ -40,6 +44,8 @@ class PlotPanel : public QWidget {
   bool export_csv(const QString& path) const;
   bool export_png(const QString& path);
   QCustomPlot* force_plot() const { return force_; }
+  /// The energy plot (hidden unless set_passivity(true)).
+  QCustomPlot* energy_plot() const { return energy_; }
 
  public slots:
   void set_paused(bool paused);
@@ -54,6 +60,12 @@ class PlotPanel : public QWidget {
   QCPGraph* p_h_;
   QCPGraph* p_d_;
   QCPGraph* p_c_;
+  QCustomPlot* energy_;
+  QCPGraph* e_obs_;
+  QCPGraph* e_diss_;
+  QCPGraph* e_obs_remote_;
+  bool passivity_ = false;
+  double kappa_ = 1.0;
   QPushButton* pause_;
   std::deque<TickRecord> history_;  // last ~10 s at full rate, for CSV
   int axis_ = 2;
