@@ -10,6 +10,7 @@
 #include "device_force_figure.h"
 #include "figure_style.h"
 #include "force_figure.h"
+#include "passivity_figure.h"
 #include "report_error.h"
 #include "trial_data.h"
 
@@ -139,6 +140,19 @@ ReportFigures write_figures(const Batch& batch) {
              QStringLiteral("Force rendered on the haptic device f_h (device frame), components "
                             "and magnitude, representative trial (%1); dashed: the device's "
                             "3.3 N force limit; orange: saturation active.")
+                 .arg(trial_label(*rep)));
+      }
+      if (has_passivity(f.representative)) {
+        const QString file = QStringLiteral("passivity-%1.png").arg(name);
+        save(file,
+             write_passivity_figure(stem, trial_label(*rep), f.representative,
+                                    dir + "/figures/" + file),
+             label + QStringLiteral(": passivity energies"),
+             QStringLiteral("Time-domain passivity at the master port, representative trial (%1): "
+                            "energy the operator put into the loop (E_in) and got back (E_out), "
+                            "the observer energy E_obs (budget minus output; >= 0 means the loop "
+                            "is passive seen from the operator) and the energy the passivity "
+                            "controller dissipated (E_diss).")
                  .arg(trial_label(*rep)));
       }
       f.others.clear();  // the stacked figure shows the representative trials only

@@ -26,7 +26,8 @@ std::vector<Interval> flag_intervals(const std::vector<double>& t, const std::ve
 
 TrialLog read_trial_log(const std::string& path) {
   const CsvTable csv =
-      CsvTable::read(path, {"t", "f_ee_z", "f_h_x", "f_h_y", "f_h_z", "sat_x", "sat_y", "sat_z"});
+      CsvTable::read(path, {"t", "f_ee_z", "f_h_x", "f_h_y", "f_h_z", "sat_x", "sat_y", "sat_z",
+                            "E_in", "E_out", "E_obs", "E_diss"});
   if (!csv.has("t")) throw ReportError(path, 1, "the header has no 't' column");
   TrialLog log;
   log.t = csv.numbers("t");
@@ -37,6 +38,10 @@ TrialLog read_trial_log(const std::string& path) {
   log.f_h_x = column("f_h_x");
   log.f_h_y = column("f_h_y");
   log.f_h_z = column("f_h_z");
+  log.e_in = column("E_in");
+  log.e_out = column("E_out");
+  log.e_obs = column("E_obs");
+  log.e_diss = column("E_diss");
   std::vector<bool> saturated(log.t.size(), false);
   for (const char* name : {"sat_x", "sat_y", "sat_z"}) {
     const std::vector<double> flag = column(name);

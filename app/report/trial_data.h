@@ -17,6 +17,8 @@ struct TrialLog {
   std::vector<double> f_ee_z;               ///< board-normal end-effector force f_e,z (N)
   std::vector<double> f_h_x, f_h_y, f_h_z;  ///< force rendered on the device, device frame (N)
   std::vector<Interval> saturation;         ///< intervals where any sat_* flag is 1
+  /// Passivity energies of the master port (J), present when passivity was on.
+  std::vector<double> e_in, e_out, e_obs, e_diss;
 };
 
 /// One chalk point in the board-surface frame.
