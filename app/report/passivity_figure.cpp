@@ -49,8 +49,8 @@ bool write_passivity_figure(const std::string& stem, const QString& trial_label,
   add_curve(plot.get(), rect, log.t, log.e_diss, QPen(QColor(0xD5, 0x5E, 0x00), 2.0),
             QStringLiteral("E_diss: dissipated by the passivity controller"));
   style_legend(plot->legend, 13);
-  add_title(plot.get(), scenario_label(stem) + QStringLiteral(": passivity energies, ") +
-                            trial_label);
+  add_title(plot.get(),
+            scenario_label(stem) + QStringLiteral(": passivity energies, ") + trial_label);
   place_legend_above(plot.get(), true, 2);
   return save_plot(plot.get(), path);
 }

@@ -25,9 +25,8 @@ std::vector<Interval> flag_intervals(const std::vector<double>& t, const std::ve
 }
 
 TrialLog read_trial_log(const std::string& path) {
-  const CsvTable csv =
-      CsvTable::read(path, {"t", "f_ee_z", "f_h_x", "f_h_y", "f_h_z", "sat_x", "sat_y", "sat_z",
-                            "E_in", "E_out", "E_obs", "E_diss"});
+  const CsvTable csv = CsvTable::read(path, {"t", "f_ee_z", "f_h_x", "f_h_y", "f_h_z", "sat_x",
+                                             "sat_y", "sat_z", "E_in", "E_out", "E_obs", "E_diss"});
   if (!csv.has("t")) throw ReportError(path, 1, "the header has no 't' column");
   TrialLog log;
   log.t = csv.numbers("t");

@@ -140,8 +140,7 @@ TEST(Passivity, OffPassesEverythingThrough) {
 
 TEST(Passivity, ConfigureRejectsAnUnknownModeAndDefaultsToOff) {
   ParamValues v = ParamValues::defaults(Passivity::param_table());
-  EXPECT_EQ(Passivity::configure(v, kRate, Passivity::Side::kMaster).mode,
-            Passivity::Mode::kOff);
+  EXPECT_EQ(Passivity::configure(v, kRate, Passivity::Side::kMaster).mode, Passivity::Mode::kOff);
   EXPECT_EQ(Passivity::configure(ParamValues{}, kRate, Passivity::Side::kMaster).mode,
             Passivity::Mode::kOff);
   v.set_text("mode", "wave_variables");

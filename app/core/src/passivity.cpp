@@ -8,11 +8,13 @@ namespace teleop {
 
 ParamTable Passivity::param_table() {
   return {
-      string_param("mode", "off", {"off", "po_pc", "tdpa"},
-                   "off; po_pc: Ryu-Hannaford passivity observer/controller on the master port; "
-                   "tdpa: energy-exchange TDPA on both ports, input energies sent with the packets"),
+      string_param(
+          "mode", "off", {"off", "po_pc", "tdpa"},
+          "off; po_pc: Ryu-Hannaford passivity observer/controller on the master port; "
+          "tdpa: energy-exchange TDPA on both ports, input energies sent with the packets"),
       scalar_param("max_damping", "N s/m", 50.0, 0.0, 1e5,
-                   "cap of the master passivity controller's damping alpha; above about m/dt (stylus apparent mass m) the sampled damper itself chatters"),
+                   "cap of the master passivity controller's damping alpha; above about m/dt "
+                   "(stylus apparent mass m) the sampled damper itself chatters"),
       scalar_param("max_force", "N", 10.0, 0.0, 1e3,
                    "cap of the master passivity controller's damping force |alpha v|"),
       scalar_param("min_velocity", "m/s", 1e-4, 1e-9, 1.0,

@@ -20,8 +20,7 @@ SupervisionParams SupervisionParams::from(const ParamValues& t, int rate_hz) {
 
 RemoteEndpoint::RemoteEndpoint(Controller& controller, Remote& remote,
                                const SafetySupervisor::Params& safety,
-                               SafetySupervisor::State& safety_state,
-                               const SupervisionParams& sup,
+                               SafetySupervisor::State& safety_state, const SupervisionParams& sup,
                                const Passivity::Params& passivity) noexcept
     : controller_(&controller),
       remote_(&remote),

@@ -199,7 +199,8 @@ RunWriter::RunWriter(const std::string& out_dir, const Scenario& scenario)
     : dir_([&] {
         std::error_code ec;
         fs::create_directories(out_dir, ec);
-        if (ec) throw std::runtime_error(out_dir + ": cannot create output directory: " + ec.message());
+        if (ec)
+          throw std::runtime_error(out_dir + ": cannot create output directory: " + ec.message());
         return out_dir;
       }()),
       passivity_(passivity_on(scenario)),
@@ -217,8 +218,7 @@ void RunWriter::add(const TickRecord& r) noexcept {
   log_.integer(r.engaged);
   log_.integer(r.events, !passivity_);
   if (passivity_) {
-    for (double x : {r.e_in, r.e_out, r.e_obs, r.e_diss, r.alpha, r.e_obs_remote})
-      log_.number(x);
+    for (double x : {r.e_in, r.e_out, r.e_obs, r.e_diss, r.alpha, r.e_obs_remote}) log_.number(x);
     log_.number(r.e_diss_remote, true);
   }
   handwriting_.add(r);

@@ -13,8 +13,8 @@
 #include "teleop/core/passivity.h"
 #include "teleop/core/safety_supervisor.h"
 #include "teleop/core/tremor_filter.h"
-#include "teleop/engine/remote_link.h"
 #include "teleop/engine/fault_injection.h"
+#include "teleop/engine/remote_link.h"
 #include "teleop/engine/scenario.h"
 
 namespace fs = std::filesystem;
@@ -266,9 +266,9 @@ Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
                const BlockRegistry& reg) {
   if (!root.IsMap()) fail(src, root, "", "expected a map of scenario sections");
   static const std::vector<std::string> kSections = {
-      "name",       "description", "duration", "rate_hz", "seed",   "device",  "mapping",  "filter",
-      "controller", "feedback",    "remote",   "contact", "safety", "faults",  "metrics", "transport",
-      "passivity"};
+      "name",    "description", "duration",   "rate_hz",   "seed",     "device",
+      "mapping", "filter",      "controller", "feedback",  "remote",   "contact",
+      "safety",  "faults",      "metrics",    "transport", "passivity"};
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();
     if (std::find(kSections.begin(), kSections.end(), k) == kSections.end()) {

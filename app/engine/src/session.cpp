@@ -87,9 +87,8 @@ Session::Session(const Scenario& scenario, const BlockRegistry& registry,
   link_sup_ = SupervisionParams::from(scenario.transport, scenario.rate_hz);
   const std::string& transport = scenario.transport.text("plugin");
   if (transport == "local") {
-    endpoint_ =
-        std::make_unique<RemoteEndpoint>(*controller_, *remote_, safety_p_, safety_s_, link_sup_,
-                                         remote_pass);
+    endpoint_ = std::make_unique<RemoteEndpoint>(*controller_, *remote_, safety_p_, safety_s_,
+                                                 link_sup_, remote_pass);
     link_ = std::make_unique<LocalLink>(
         *endpoint_, channel_params(scenario.transport, scenario.rate_hz, true),
         channel_params(scenario.transport, scenario.rate_hz, false), scenario.seed);

@@ -40,7 +40,7 @@ class Passivity {
     Mode mode = Mode::kOff;
     Side side = Side::kMaster;
     double dt = 1e-3;            ///< s, one tick
-    double max_damping = 50.0;  ///< N s/m, cap of the master PC's damping alpha
+    double max_damping = 50.0;   ///< N s/m, cap of the master PC's damping alpha
     double max_force = 10.0;     ///< N, cap of the master PC's damping force |alpha v|
     double min_velocity = 1e-4;  ///< m/s, no damping below this stylus speed (alpha ~ 1/|v|^2)
     /// Low-pass gain of the stylus velocity the PC uses, dt / (tau + dt): an encoder's counts
@@ -58,9 +58,9 @@ class Passivity {
     double e_diss = 0.0;  ///< cumulative energy dissipated by this port's PC
     double budget = 0.0;  ///< energy this port may output: own e_in (po_pc) or received (tdpa)
     double alpha = 0.0;   ///< master: PC damping of the last step (N s/m); remote: 1 - step scale
-    Vec3 x_prev = Vec3::Zero();  ///< master: stylus; remote: reference fed to the controller
-    Vec3 v_filt = Vec3::Zero();  ///< master: low-passed stylus velocity (m/s)
-    Vec3 f_prev = Vec3::Zero();  ///< remote: exerted force at the start of the last step
+    Vec3 x_prev = Vec3::Zero();   ///< master: stylus; remote: reference fed to the controller
+    Vec3 v_filt = Vec3::Zero();   ///< master: low-passed stylus velocity (m/s)
+    Vec3 f_prev = Vec3::Zero();   ///< remote: exerted force at the start of the last step
     Vec3 dp_prev = Vec3::Zero();  ///< remote: the last reference step
     bool started = false;         ///< x_prev is valid
   };
