@@ -120,8 +120,19 @@ TEST(Passivity, RemoteStepIsLimitedToTheReceivedEnergyAndCatchesUp) {
   // 4 mJ in a 2000 N/m spring: depth sqrt(2 E / K) = 2 mm, short of the 3 mm asked for.
   EXPECT_NEAR(-ref.z(), std::sqrt(2 * 4e-3 / K), 2e-4);
   EXPECT_GT(s.e_diss, 0.0);
+  // More energy: the held-back reference catches up at drift_speed (2 cm/s), never in a jump.
+  Passivity::receive(p, s, 1.0);
+  for (int k = 0; k < 20; ++k) {
+    const Vec3 before = ref;
+    ref = Passivity::step_remote(p, s, Vec3(0, 0, -3e-3), force(ref));
+    EXPECT_NEAR((ref - before).norm(), 2e-5, 1e-12) << k;
+  }
   // Going back out takes energy from the plant: never limited, and it refills nothing here.
-  for (int k = 0; k < 50; ++k) ref = Passivity::step_remote(p, s, Vec3(0, 0, 1e-3), force(ref));
+  const Vec3 held = ref;
+  ref = Passivity::step_remote(p, s, Vec3(0, 0, 1e-3), force(ref));  // the master moves 4 mm up
+  // Its own step; the lag left (the reference is 0.6 mm shallower) closes at 2e-5 per tick.
+  EXPECT_NEAR(ref.z() - held.z(), 4e-3 - 2e-5, 1e-12);
+  for (int k = 0; k < 500; ++k) ref = Passivity::step_remote(p, s, Vec3(0, 0, 1e-3), force(ref));
   EXPECT_NEAR(ref.z(), 1e-3, 1e-12);
   EXPECT_GT(s.e_in, 0.0);
 }

@@ -22,6 +22,9 @@ ParamTable Passivity::param_table() {
       scalar_param("velocity_filter", "s", 0.01, 0.0, 1.0,
                    "time constant of the low-passed stylus velocity the master controller damps "
                    "(0: raw difference; a device's encoder counts make that 0 on most ticks)"),
+      scalar_param("drift_speed", "m/s", 0.02, 0.0, 10.0,
+                   "tdpa: speed at which a remote reference held back by the energy limit "
+                   "catches up with the master's, on top of the master's own motion"),
       scalar_param("power_scale", "", 1.0, 1e-6, 1e6,
                    "tdpa: remote energy per unit of master energy (kappa; the force scale of the "
                    "coupling, e.g. K_P / K_h): E_out,M <= E_in,S / kappa, E_out,S <= kappa E_in,M"),
@@ -50,6 +53,7 @@ Passivity::Params Passivity::configure(const ParamValues& values, int rate_hz, S
   p.max_force = values.scalar("max_force");
   p.min_velocity = values.scalar("min_velocity");
   p.velocity_gain = p.dt / (values.scalar("velocity_filter") + p.dt);
+  p.max_catch_up = values.scalar("drift_speed") * p.dt;
   const double kappa = values.scalar("power_scale");
   p.receive_scale = side == Side::kMaster ? 1.0 / kappa : kappa;
   return p;
@@ -128,8 +132,15 @@ Vec3 Passivity::step_remote(const Params& p, State& s, const Vec3& p_ref,
   // exact for a spring-like plant); > 0 leaves the network.
   book(s, -0.5 * (s.f_prev + f_exerted).dot(s.dp_prev));
 
+  // The step toward the master's reference: its own motion, plus at most max_catch_up of the
+  // lag the energy limit left (drift compensation without jumps).
+  const Vec3 lag = p_ref - s.x_prev;
+  const Vec3 master_step = p_ref - s.ref_prev;
+  s.ref_prev = p_ref;
+  Vec3 step = lag;
+  const double excess = (lag - master_step).norm();
+  if (excess > p.max_catch_up) step = master_step + (lag - master_step) * (p.max_catch_up / excess);
   // Controller: limit the next step to the energy that is left.
-  const Vec3 step = p_ref - s.x_prev;
   const double out_next = f_exerted.dot(step);
   const double avail = std::max(observed(s), 0.0);
   double scale = 1.0;
@@ -144,6 +155,7 @@ Vec3 Passivity::step_remote(const Params& p, State& s, const Vec3& p_ref,
 
 void Passivity::realign(State& s, const Vec3& p) noexcept {
   s.x_prev = p;
+  s.ref_prev = p;
   s.dp_prev.setZero();
   s.started = true;
 }

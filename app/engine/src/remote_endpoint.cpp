@@ -112,14 +112,21 @@ void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePack
   // workspace box, rate limit). A latched protective stop holds the robot.
   const double sensed = state_.sensor.force.norm();
   const Wrench sensor = SafetySupervisor::check_sensor(safety_p_, *safety_s_, state_.sensor);
-  // Passivity (tdpa): the reference step is limited to the energy the master sent; the exerted
-  // force is the controller's last compensated reading (the reaction on the tool, negated).
+  // Passivity (tdpa): the reference step is limited to the energy the master sent. The exerted
+  // force is the reaction on the tool, negated, brought up to this tick's reading: the
+  // controller's compensated force of the last reading plus the change of the raw reading in
+  // R_b (a tool-weight compensation is a constant offset in R_b, so it cancels in the change).
   Vec3 p_ref = last_.p_h;
   if (pass_p_.mode == Passivity::Mode::kTdpa) {
+    const Vec3 raw_base = state_.ee.q * sensor.force;
+    if (!have_raw_) raw_prev_ = raw_base;
+    const Vec3 f_exerted = -(ctrl_.force_base + (raw_base - raw_prev_));
+    raw_prev_ = raw_base;
+    have_raw_ = true;
     if (stopped_ || realign) {
       Passivity::realign(pass_s_, p_ref);
     } else {
-      p_ref = Passivity::step_remote(pass_p_, pass_s_, p_ref, -ctrl_.force_base);
+      p_ref = Passivity::step_remote(pass_p_, pass_s_, p_ref, f_exerted);
     }
   }
   ControllerInputs cin{p_ref, last_.q_h, sensor, state_.ee.q};

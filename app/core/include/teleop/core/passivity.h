@@ -49,6 +49,9 @@ class Passivity {
     /// Received energies are multiplied by this before they become the budget: 1/kappa on the
     /// master, kappa on the remote (kappa = power_scale, remote energy per master energy).
     double receive_scale = 1.0;
+    /// Remote: a reference that lagged behind the master's catches up by at most this much per
+    /// tick beyond the master's own step (m; `drift_speed` * dt), so it never jumps.
+    double max_catch_up = 2e-5;
   };
 
   /// Energy books of one port (J, in the port's own units).
@@ -58,11 +61,12 @@ class Passivity {
     double e_diss = 0.0;  ///< cumulative energy dissipated by this port's PC
     double budget = 0.0;  ///< energy this port may output: own e_in (po_pc) or received (tdpa)
     double alpha = 0.0;   ///< master: PC damping of the last step (N s/m); remote: 1 - step scale
-    Vec3 x_prev = Vec3::Zero();   ///< master: stylus; remote: reference fed to the controller
-    Vec3 v_filt = Vec3::Zero();   ///< master: low-passed stylus velocity (m/s)
-    Vec3 f_prev = Vec3::Zero();   ///< remote: exerted force at the start of the last step
-    Vec3 dp_prev = Vec3::Zero();  ///< remote: the last reference step
-    bool started = false;         ///< x_prev is valid
+    Vec3 x_prev = Vec3::Zero();    ///< master: stylus; remote: reference fed to the controller
+    Vec3 v_filt = Vec3::Zero();    ///< master: low-passed stylus velocity (m/s)
+    Vec3 f_prev = Vec3::Zero();    ///< remote: exerted force at the start of the last step
+    Vec3 dp_prev = Vec3::Zero();   ///< remote: the last reference step
+    Vec3 ref_prev = Vec3::Zero();  ///< remote: the master's reference at the last step
+    bool started = false;          ///< x_prev is valid
   };
 
   /// Master step: `x` the stylus position now, `f_rendered_prev` the force the device actually

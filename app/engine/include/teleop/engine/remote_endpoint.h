@@ -75,6 +75,8 @@ class RemoteEndpoint {
   bool stopped_ = false;
   Passivity::Params pass_p_;
   Passivity::State pass_s_;
+  Vec3 raw_prev_ = Vec3::Zero();  ///< last raw F/T force in R_b (tdpa: brings f_x up to date)
+  bool have_raw_ = false;
 };
 
 }  // namespace teleop
