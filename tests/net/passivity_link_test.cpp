@@ -123,8 +123,8 @@ TEST(PassivityLink, PacketsWithImplausibleEnergyAreDropped) {
   }
 }
 
-// A master-side drop is counted as a bad packet and logged like any other implausible packet;
-// the local link's endpoint drops a master packet with a non-finite energy.
+// tdpa through a jittery, lossy channel: no allocation in the tick, no packet judged implausible,
+// energy booked.
 TEST(PassivityLink, TickNeverAllocatesWithTdpaThroughAnEmulatedChannel) {
   const BlockRegistry reg = test::builtin_registry(test::press_profile);
   const Scenario sc = load_scenario_text(
