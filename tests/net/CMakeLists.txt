@@ -4,7 +4,8 @@ add_executable(net_tests
   net_test_util.cpp
   channel_test.cpp
   local_link_test.cpp
-  supervision_test.cpp)
+  supervision_test.cpp
+  passivity_link_test.cpp)
 target_link_libraries(net_tests PRIVATE
   teleop_engine teleop_replay teleop_ideal_point teleop_admittance
   teleop_feedback_measured_cosh teleop_feedback_virtual_spring_damper teleop_feedback_none
@@ -43,4 +44,17 @@ if(TARGET teleop-remote)
   add_executable(net_rtt_bench rtt_bench.cpp)
   target_include_directories(net_rtt_bench PRIVATE ${PROJECT_SOURCE_DIR}/app/net/src)
   target_link_libraries(net_rtt_bench PRIVATE teleop_net teleop_net_types)
+endif()
+
+# Issue #7's passivity test: scenario B (Simbody) over 50 ms + 50 ms with 10% loss, passivity
+# off, po_pc and tdpa (docs/network.md#time-domain-passivity).
+if(TARGET remote_simbody_arm)
+  foreach(mode off po_pc tdpa)
+    add_test(NAME net.passivity_scenario_b_${mode}
+             COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:teleop-console>
+                     -DSCENARIO=${PROJECT_SOURCE_DIR}/resources/scenarios/B-virtual-feedback.yaml
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/passivity_b_${mode} -DMODE=${mode}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/check_passivity.cmake)
+    set_tests_properties(net.passivity_scenario_b_${mode} PROPERTIES LABELS "net;sim" TIMEOUT 60)
+  endforeach()
 endif()

@@ -20,13 +20,14 @@ SupervisionParams SupervisionParams::from(const ParamValues& t, int rate_hz) {
 
 RemoteEndpoint::RemoteEndpoint(Controller& controller, Remote& remote,
                                const SafetySupervisor::Params& safety,
-                               SafetySupervisor::State& safety_state,
-                               const SupervisionParams& sup) noexcept
+                               SafetySupervisor::State& safety_state, const SupervisionParams& sup,
+                               const Passivity::Params& passivity) noexcept
     : controller_(&controller),
       remote_(&remote),
       safety_p_(safety),
       safety_s_(&safety_state),
-      sup_(sup) {
+      sup_(sup),
+      pass_p_(passivity) {
   remote_->initial_state(state_);
   ctrl_.p_d = ctrl_.p_c = state_.ee.p;
   ctrl_.q_c = state_.ee.q;
@@ -56,9 +57,16 @@ std::unique_ptr<RemoteEndpoint> RemoteEndpoint::create(const Scenario& sc,
   } catch (const ConfigError& ex) {
     throw ScenarioError(sc.source_file, 0, 0, "safety", ex.what());
   }
+  Passivity::Params passivity;
+  try {
+    passivity = Passivity::configure(sc.passivity, sc.rate_hz, Passivity::Side::kRemote);
+  } catch (const ConfigError& ex) {
+    throw ScenarioError(sc.source_file, 0, 0, "passivity", ex.what());
+  }
   auto own_safety = std::make_unique<SafetySupervisor::State>(SafetySupervisor::make_state(s0.ee));
   auto ep = std::make_unique<RemoteEndpoint>(*controller, *remote, safety, *own_safety,
-                                             SupervisionParams::from(sc.transport, sc.rate_hz));
+                                             SupervisionParams::from(sc.transport, sc.rate_hz),
+                                             passivity);
   ep->own_safety_ = std::move(own_safety);
   ep->own_controller_ = std::move(controller);
   ep->own_remote_ = std::move(remote);
@@ -73,14 +81,17 @@ void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePack
     ++bad_;
     cmd = nullptr;
   }
+  bool realign = false;
   if (cmd) {
     // A new engagement epoch re-aligns the controller on the measured pose (nothing jumps).
     if (have_master_ ? cmd->engage_epoch != last_.engage_epoch : cmd->engage_epoch != 0) {
       controller_->reset(state_.ee);
       stopped_ = false;
+      realign = true;
     }
     if (!have_master_) hold_ = state_.ee;
     if (cmd->engaged) aligned_ = true;
+    Passivity::receive(pass_p_, pass_s_, cmd->energy_in);
     last_ = *cmd;
     have_master_ = true;
     age_ = 0;
@@ -106,8 +117,24 @@ void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePack
   // Until aligned, the master's disengaged reference may belong to another robot (a remote
   // restarted mid-run): hold the pose this robot had when the master first reached it.
   const bool follow = aligned_ || !have_master_;
-  ControllerInputs cin{follow ? last_.p_h : hold_.p, follow ? last_.q_h : hold_.q, sensor,
-                       state_.ee.q};
+  // Passivity (tdpa): the reference step is limited to the energy the master sent. The exerted
+  // force is the reaction on the tool, negated, brought up to this tick's reading: the
+  // controller's compensated force of the last reading plus the change of the raw reading in
+  // R_b (a tool-weight compensation is a constant offset in R_b, so it cancels in the change).
+  Vec3 p_ref = follow ? last_.p_h : hold_.p;
+  if (pass_p_.mode == Passivity::Mode::kTdpa) {
+    const Vec3 raw_base = state_.ee.q * sensor.force;
+    if (!have_raw_) raw_prev_ = raw_base;
+    const Vec3 f_exerted = -(ctrl_.force_base + (raw_base - raw_prev_));
+    raw_prev_ = raw_base;
+    have_raw_ = true;
+    if (stopped_ || realign || !follow) {
+      Passivity::realign(pass_s_, p_ref);
+    } else {
+      p_ref = Passivity::step_remote(pass_p_, pass_s_, p_ref, f_exerted);
+    }
+  }
+  ControllerInputs cin{p_ref, follow ? last_.q_h : hold_.q, sensor, state_.ee.q};
   controller_->step(cin, ctrl_);
   const bool stop = SafetySupervisor::hold(*safety_s_);
   const Pose safe_cmd =
@@ -124,6 +151,9 @@ void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePack
   out.sensed_force = sensed;
   out.safety_stop = stop;
   out.status = (holding ? kRemoteHolding : 0u) | (stopped_ ? kRemoteStopped : 0u);
+  out.energy_in = pass_s_.e_in;
+  out.energy_obs = Passivity::observed(pass_s_);
+  out.energy_diss = pass_s_.e_diss;
 }
 
 }  // namespace teleop
