@@ -57,4 +57,9 @@ if(TARGET remote_simbody_arm)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_passivity.cmake)
     set_tests_properties(net.passivity_scenario_b_${mode} PROPERTIES LABELS "net;sim" TIMEOUT 60)
   endforeach()
+  # The shipped delay study: a limit cycle without passivity, at rest with po_pc.
+  add_test(NAME net.delay_study_limit_cycle
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_delay_study.sh $<TARGET_FILE_DIR:teleop-console>
+                   ${PROJECT_SOURCE_DIR}/resources/scenarios ${CMAKE_CURRENT_BINARY_DIR}/delay_study)
+  set_tests_properties(net.delay_study_limit_cycle PROPERTIES LABELS "net;sim" TIMEOUT 60)
 endif()
