@@ -111,6 +111,29 @@ TEST(LinkSupervision, ShortGapsRenderZeroForceButDoNotStop) {
   for (const auto& rec : r.records) ASSERT_EQ(rec.engaged, 1);
 }
 
+// A remote in its own process logs its safety events itself; they also travel to the master in
+// the feedback packet, so the master's audit log names the check (here the force limit) at the
+// tick an in-process run logs it.
+TEST(LinkSupervision, RemoteSafetyEventsReachTheMasterInThePacket) {
+  register_outage();
+  const BlockRegistry reg =
+      test::clutched_registry(test::press_profile, [](double) { return true; });
+  g_plan = {-1, -1, -1, &reg};
+  const std::vector<std::string> sets{"safety.force_limit=5"};
+  const auto remote = test::run_yaml(kClutchedYaml, reg, sets);
+  const auto local = test::run_yaml(test::press_yaml(5, "clutched"), reg, sets);
+  ASSERT_EQ(local.outcome, Outcome::kSafetyStop);
+  EXPECT_EQ(remote.outcome, Outcome::kSafetyStop);
+  const auto stops = test::event_ticks(remote, kEventSafetyStop);
+  ASSERT_EQ(stops.size(), 1u);
+  EXPECT_EQ(stops, test::event_ticks(local, kEventSafetyStop));
+  for (const SessionEventRecord& e : remote.events) {
+    if (e.kind != kEventSafetyStop) continue;
+    EXPECT_EQ(e.detail, static_cast<std::uint8_t>(SafetyCheck::kForceLimit));
+    EXPECT_GT(e.value, 5.0);
+  }
+}
+
 TEST(LinkSupervision, NonFiniteRemotePacketIsDroppedAndCounted) {
   register_outage();
   const BlockRegistry reg =

@@ -151,6 +151,17 @@ void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePack
   out.sensed_force = sensed;
   out.safety_stop = stop;
   out.status = (holding ? kRemoteHolding : 0u) | (stopped_ ? kRemoteStopped : 0u);
+  if (own_safety_) {  // a remote process: its supervisor's events travel to the master
+    for (int i = 0; i < safety_s_->event_count; ++i) {
+      const SafetySupervisor::Event& e = safety_s_->events[static_cast<size_t>(i)];
+      ++safety_events_;
+      safety_check_ = static_cast<std::uint8_t>(e.check);
+      safety_value_ = e.value;
+    }
+  }
+  out.safety_event_count = safety_events_;
+  out.safety_check = safety_check_;
+  out.safety_value = safety_value_;
   out.energy_in = pass_s_.e_in;
   out.energy_obs = Passivity::observed(pass_s_);
   out.energy_diss = pass_s_.e_diss;

@@ -6,6 +6,8 @@
 #include <map>
 #include <mutex>
 
+#include "teleop/core/safety_supervisor.h"
+
 namespace teleop {
 
 ParamTable transport_param_table() {
@@ -79,6 +81,9 @@ bool plausible(const RemotePacket& p) noexcept {
     if (!f->allFinite() || f->cwiseAbs().maxCoeff() > kMaxForce) return false;
   if (!plausible_energy(p.energy_in) || !plausible_energy(p.energy_diss) ||
       !(std::abs(p.energy_obs) <= kMaxPacketEnergy))
+    return false;
+  if (p.safety_check >= static_cast<std::uint8_t>(SafetyCheck::kCount) ||
+      !std::isfinite(p.safety_value))
     return false;
   return std::isfinite(p.sensed_force) && p.state.joint_count >= 0 &&
          p.state.joint_count <= RemoteState::kMaxJoints;

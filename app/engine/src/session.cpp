@@ -253,18 +253,24 @@ void Session::tick(TickRecord& out) noexcept {
     remote_events = remote_state_.events;
     SafetySupervisor::check_bias(safety_p_, safety_s_, ctrl_out_.force_base,
                                  contact_s_.in_contact);  // safety
+    // A remote process's safety events (in process the supervisor is shared: drained below).
+    if (!endpoint_ && link_reply_.safety_event_count != remote_safety_seen_) {
+      remote_safety_seen_ = link_reply_.safety_event_count;
+      const auto check = static_cast<SafetyCheck>(link_reply_.safety_check);
+      events |= session_event_of(check);
+      record_event(session_event_of(check), link_reply_.safety_value, link_reply_.safety_check);
+    }
   }
   if (activations > 0) {
     events |= kEventSaturationOn;
     record_event(kEventSaturationOn, ctrl_out_.force_base.norm());
   }
 
-  // 4. Safety: the protective stop latched by the supervisor (force limit, F/T faults). In
-  // process the supervisor's drain below logs it; a remote process logs its own.
+  // 4. Safety: the protective stop latched by the supervisor (force limit, F/T faults). Its
+  // event is logged by the drain below (in process) or came with the remote's packet (above).
   if (stop && outcome_ == Outcome::kRunning) {
     outcome_ = Outcome::kSafetyStop;
     events |= kEventSafetyStop;
-    if (!endpoint_) record_event(kEventSafetyStop, link_reply_.sensed_force);
   }
   const std::uint32_t fresh_events = remote_events & ~latched_remote_events_;
   for (std::uint32_t bit = 1; bit != 0 && bit <= fresh_events; bit <<= 1)

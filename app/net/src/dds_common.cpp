@@ -194,6 +194,9 @@ void to_msg(const RemotePacket& p, FeedbackMsg& m) noexcept {
   m.energy_in = p.energy_in;
   m.energy_obs = p.energy_obs;
   m.energy_diss = p.energy_diss;
+  m.safety_event_count = p.safety_event_count;
+  m.safety_check = p.safety_check;
+  m.safety_value = p.safety_value;
 }
 
 void from_msg(const FeedbackMsg& m, RemotePacket& p) noexcept {
@@ -231,6 +234,9 @@ void from_msg(const FeedbackMsg& m, RemotePacket& p) noexcept {
   p.energy_in = m.energy_in;
   p.energy_obs = m.energy_obs;
   p.energy_diss = m.energy_diss;
+  p.safety_event_count = m.safety_event_count;
+  p.safety_check = m.safety_check;
+  p.safety_value = m.safety_value;
 }
 
 void desired_pose_msg(const MasterPacket& p, PoseStampedMsg& m) noexcept {

@@ -76,6 +76,9 @@ class RemoteEndpoint {
   /// False until an engaged command of the current epoch arrives: a remote (re)started under a
   /// master holds its own pose, not a reference the master computed for another robot.
   bool aligned_ = false;
+  std::uint32_t safety_events_ = 0;  ///< own supervisor's events so far (RemotePacket field)
+  std::uint8_t safety_check_ = 0;
+  double safety_value_ = 0.0;
   Pose hold_;  ///< the robot's pose at the first command, held while not aligned
   Passivity::Params pass_p_;
   Passivity::State pass_s_;

@@ -48,6 +48,12 @@ struct RemotePacket {
   double energy_in = 0.0;    ///< energy that entered the network at the remote port (>= 0)
   double energy_obs = 0.0;   ///< the remote observer: kappa * master input received - output
   double energy_diss = 0.0;  ///< energy the remote passivity controller withheld (>= 0)
+  /// The remote's own safety events, for a master in another process (in process the session
+  /// drains the shared supervisor instead). Cumulative, so a lost packet delays an event, it
+  /// never loses it; several events between two received packets arrive as the newest one.
+  std::uint32_t safety_event_count = 0;  ///< remote safety events so far
+  std::uint8_t safety_check = 0;         ///< SafetyCheck of the newest one (0: none yet)
+  double safety_value = 0.0;             ///< its value (N, s, ...)
 };
 
 /// Bits of RemotePacket::status.

@@ -62,12 +62,15 @@ class Session {
   /// Runs one tick and fills `out`. Does nothing once finished().
   void tick(TickRecord& out) noexcept;
   /// True when the duration is reached or the run stopped itself.
-  bool finished() const noexcept { return outcome_ != Outcome::kRunning || next_tick_ >= total_ticks_; }
+  bool finished() const noexcept {
+    return outcome_ != Outcome::kRunning || next_tick_ >= total_ticks_;
+  }
   /// Outcome so far (kSuccess once the duration is reached without a stop).
   Outcome outcome() const noexcept;
   /// Ends the run early (user interrupt); the outcome becomes kInterrupted.
   void interrupt() noexcept {
-    if (outcome_ == Outcome::kRunning && next_tick_ < total_ticks_) outcome_ = Outcome::kInterrupted;
+    if (outcome_ == Outcome::kRunning && next_tick_ < total_ticks_)
+      outcome_ = Outcome::kInterrupted;
   }
   std::int64_t ticks_done() const noexcept { return next_tick_; }
   std::int64_t total_ticks() const noexcept { return total_ticks_; }
@@ -142,6 +145,7 @@ class Session {
   int event_count_ = 0;
   std::int64_t events_dropped_ = 0;
   std::uint32_t latched_remote_events_ = 0;
+  std::uint32_t remote_safety_seen_ = 0;  ///< a remote process's safety events logged so far
   std::vector<IntendedStroke> intended_;
 
   // Master <-> remote link (remote_link.h) and its supervision on the master side.
