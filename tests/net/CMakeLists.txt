@@ -20,7 +20,7 @@ gtest_discover_tests(net_tests TEST_PREFIX "net." DISCOVERY_TIMEOUT 60)
 if(TARGET teleop-remote AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
   add_executable(net_ros_reader ros_reader.cpp)
   target_link_libraries(net_ros_reader PRIVATE teleop_net_types)
-  foreach(mode normal kill noremote restart)
+  foreach(mode normal kill noremote restart passivity)
     add_test(NAME net.dds_two_process_${mode}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_two_process.sh $<TARGET_FILE_DIR:teleop-console>
                      ${PROJECT_SOURCE_DIR}/resources/scenarios/ideal-wall-demo.yaml

@@ -7,9 +7,17 @@
 # and (mode restart) that after a kill -9 a new remote process can be started and the operator
 # re-engages through it without a jump (the stylus profile releases the clutch at 5 s and
 # presses it again at 6 s).
-#   dds_two_process.sh BIN_DIR SCENARIO WORK_DIR [normal|kill|noremote|restart]
+# (mode passivity) the normal run with tdpa passivity: the cumulative energies cross the process
+# boundary both ways and both observers stay passive.
+#   dds_two_process.sh BIN_DIR SCENARIO WORK_DIR [normal|kill|noremote|restart|passivity]
 set -euo pipefail
 bin=$1 scenario=$2 work=$3 mode=${4:-normal}
+extra=()
+if [ "$mode" = passivity ]; then
+  # The demo's coupling: K_P 500 N/m over K_h 150 N/m.
+  extra=(--set passivity.mode=tdpa --set passivity.power_scale=3.33)
+  mode=normal passivity=1
+fi
 rm -rf "$work" && mkdir -p "$work"
 # A domain and namespace of our own, so parallel ctest runs never cross-talk.
 domain=$(( ($$ % 200) + 20 ))
@@ -19,7 +27,7 @@ sets=(--set transport.plugin=dds --set transport.dds.domain=$domain --set transp
       # of ms, which the default 3 / 20 period thresholds would rightly treat as an outage. Stale
       # after 40 periods keeps the kill -9 detection within the issue's 50 ms.
       --set transport.supervision.stale_periods=40 --set transport.supervision.stop_misses=150
-      --set transport.supervision.disconnect_ms=200)
+      --set transport.supervision.disconnect_ms=200 "${extra[@]}")
 fail() {
   echo "FAIL: $*"
   for p in ${remote_pid:-} ${reader_pid:-}; do kill -9 "$p" 2>/dev/null || true; done
@@ -113,6 +121,20 @@ if [ "$mode" = normal ]; then
   wait $reader_pid || fail "ROS-typed reader: $(cat "$work/reader.out")"
   cat "$work/reader.out"
   [ -s "$work/remote/remote_log.csv" ] || fail "no remote log"
+  if [ -n "${passivity:-}" ]; then
+    /usr/bin/python3 - "$work/master/log.csv" <<'PY' || fail "passivity energies over DDS"
+import csv, sys
+rows = list(csv.DictReader(open(sys.argv[1])))
+e_in = float(rows[-1]["E_in"])
+obs = min(float(r["E_obs"]) for r in rows)
+obs_remote = min(float(r["E_obs_remote"]) for r in rows)
+remote_seen = max(abs(float(r["E_obs_remote"])) + float(r["E_diss_remote"]) for r in rows)
+print(f"tdpa over dds: master E_in {e_in:.4f} J, observer min {obs:.2e} J, remote observer "
+      f"min {obs_remote:.2e} J, remote energies received: {remote_seen > 0}")
+# The remote's books reached the master, and neither side generated more than 1% of the input.
+sys.exit(0 if e_in > 0 and remote_seen > 0 and min(obs, obs_remote / 3.33) > -0.01 * e_in else 1)
+PY
+  fi
 elif [ "$mode" = restart ]; then
   for k in link_stale link_controlled_stop link_disconnected link_restored; do
     grep -q "\"kind\": \"$k\"" "$work/master/events.jsonl" || fail "no $k event"
