@@ -156,12 +156,22 @@ TEST(LinkSupervision, NonFiniteRemotePacketIsDroppedAndCounted) {
   EXPECT_EQ(bad_events, 1);
 }
 
+// A remote-process endpoint (its own safety supervisor) on the press rig, and its robot's start.
+struct PressEndpoint {
+  BlockRegistry reg = test::builtin_registry();
+  Scenario sc = load_scenario_text(test::kPressYaml, "e.yaml", "/", {}, reg);
+  std::unique_ptr<RemoteEndpoint> ep = RemoteEndpoint::create(sc, reg, "");
+  RemoteState s0 = [this] {
+    RemoteState s;
+    ep->initial_state(s);
+    return s;
+  }();
+};
+
 TEST(RemoteEndpoint, HoldsOnStaleStopsAfterMissesAndDropsBadPackets) {
-  const BlockRegistry reg = test::builtin_registry();
-  const Scenario sc = load_scenario_text(test::kPressYaml, "e.yaml", "/", {}, reg);
-  auto ep = RemoteEndpoint::create(sc, reg, "");
-  RemoteState s0;
-  ep->initial_state(s0);
+  PressEndpoint rig;
+  auto& ep = rig.ep;
+  const RemoteState& s0 = rig.s0;
   MasterPacket m;
   m.p_h = s0.ee.p + Vec3(0.01, 0, 0);
   m.q_h = s0.ee.q;
@@ -199,11 +209,9 @@ TEST(RemoteEndpoint, HoldsOnStaleStopsAfterMissesAndDropsBadPackets) {
 // A remote (re)started under a running, disengaged master must not follow the reference that
 // master holds for another robot: it keeps its own pose until an engaged command arrives.
 TEST(RemoteEndpoint, NewRemoteHoldsItsPoseUntilTheMasterEngages) {
-  const BlockRegistry reg = test::builtin_registry();
-  const Scenario sc = load_scenario_text(test::kPressYaml, "e.yaml", "/", {}, reg);
-  auto ep = RemoteEndpoint::create(sc, reg, "");
-  RemoteState s0;
-  ep->initial_state(s0);
+  PressEndpoint rig;
+  auto& ep = rig.ep;
+  const RemoteState& s0 = rig.s0;
   MasterPacket m;
   m.p_h = s0.ee.p + Vec3(0, 0, -0.03);  // 30 mm away: where the previous robot was sent
   m.q_h = s0.ee.q;
