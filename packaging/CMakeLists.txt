@@ -1,6 +1,7 @@
 # packaging/: what users install. CPack builds a Debian package (DEB) and a relocatable tarball
 # (TGZ) from the install rules of the whole project (see docs/packaging.md):
 #   bin/teleop-console                      the console (RPATH $ORIGIN/../lib)
+#   bin/teleop-remote                       the robot-side server of networked runs
 #   lib/teleop-console/libteleop-gui.so     the GUI, a private library (dlopen()ed by the console)
 #   lib/libteleop-*.so                      public project shared libraries, if any
 #   lib/teleop-console/plugins/*.so         plugins (RPATH $ORIGIN/../.. = lib/)
