@@ -31,6 +31,12 @@ set(TELEOP_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${TELEOP_PLUGIN_SUBDIR}")
 set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+# On in the presets (CI builds with them): the project's own code builds without a warning.
+# Third-party headers are system includes, so their warnings never count.
+option(TELEOP_WERROR "Treat warnings in the project's code as errors" OFF)
+if(TELEOP_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)

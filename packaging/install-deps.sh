@@ -23,6 +23,8 @@ packages=(
   python3-h5py
   # sanitizer and fuzzing stages of .ci/run (docs/reliability.md): libFuzzer needs clang and its runtime
   clang-14 libclang-rt-14-dev
+  # source hygiene test (tests/style)
+  clang-format
   # packaging: man page, desktop/AppStream checks, lintian, shlibdeps, icon rendering (rsvg-convert)
   help2man desktop-file-utils appstream lintian dpkg-dev file librsvg2-bin
 )

@@ -2,6 +2,7 @@
 # through BlockRegistry, which the QtCore plugin host fills.
 add_library(teleop_engine STATIC
   src/registry.cpp
+  src/remote_query.cpp
   src/scenario_loader.cpp
   src/scenario_writer.cpp
   src/session.cpp

@@ -3,6 +3,7 @@
 #include <QFileInfo>
 
 #include "scene_view.h"
+#include "teleop/recording/episode_info.h"
 
 #ifndef TELEOP_VERSION
 #define TELEOP_VERSION "unknown"
@@ -12,23 +13,8 @@ namespace teleop::gui {
 
 recording::EpisodeInfo gui_episode_info(const Scenario& sc, const BlockRegistry& registry,
                                         double record_rate_hz) {
-  recording::EpisodeInfo info;
-  info.scenario_name = sc.name;
-  info.scenario_yaml = to_yaml(sc);
-  info.seed = sc.seed;
-  info.rate_hz = sc.rate_hz;
-  info.record_rate_hz = record_rate_hz;
-  info.console_version = TELEOP_VERSION;
-  info.sim = sc.remote.plugin == "ideal_point" || sc.remote.plugin == "simbody_arm";
-  const std::pair<BlockKind, const PluginSection*> sections[] = {
-      {BlockKind::kDevice, &sc.device},
-      {BlockKind::kController, &sc.controller},
-      {BlockKind::kFeedback, &sc.feedback},
-      {BlockKind::kRemote, &sc.remote}};
-  for (const auto& [kind, sec] : sections) {
-    const BlockRegistry::Entry* e = registry.find(kind, sec->plugin);
-    info.plugins.emplace_back(to_string(kind), sec->plugin + " " + (e ? e->info.version : "?"));
-  }
+  recording::EpisodeInfo info =
+      recording::episode_info(sc, registry, record_rate_hz, TELEOP_VERSION);
   info.attributes.emplace_back("recorded_from", "gui");
   return info;
 }

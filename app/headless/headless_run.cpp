@@ -20,6 +20,7 @@
 #include "teleop/host/plugin_host.h"
 #include "teleop/host/scenario_paths.h"
 #include "teleop/recording/csv_export.h"
+#include "teleop/recording/episode_info.h"
 #include "teleop/recording/episode_recorder.h"
 
 namespace teleop::app {
@@ -55,29 +56,10 @@ double record_rate(const HeadlessOptions& opt) {
   return hz;
 }
 
-// The simulated remotes shipped with the console (the episode's `sim` attribute).
-bool simulated_remote(const std::string& id) { return id == "ideal_point" || id == "simbody_arm"; }
-
 recording::EpisodeInfo episode_info(const Scenario& sc, const BlockRegistry& registry,
                                     const HeadlessOptions& opt, const std::string& open_loop) {
-  recording::EpisodeInfo info;
-  info.scenario_name = sc.name;
-  info.scenario_yaml = to_yaml(sc);
-  info.seed = sc.seed;
-  info.rate_hz = sc.rate_hz;
-  info.record_rate_hz = record_rate(opt);
-  recording::decimation(info.rate_hz, info.record_rate_hz);  // throws a user message
-  info.console_version = TELEOP_VERSION;
-  info.sim = simulated_remote(sc.remote.plugin);
-  const std::pair<BlockKind, const PluginSection*> sections[] = {
-      {BlockKind::kDevice, &sc.device},
-      {BlockKind::kController, &sc.controller},
-      {BlockKind::kFeedback, &sc.feedback},
-      {BlockKind::kRemote, &sc.remote}};
-  for (const auto& [kind, sec] : sections) {
-    const BlockRegistry::Entry* e = registry.find(kind, sec->plugin);
-    info.plugins.emplace_back(to_string(kind), sec->plugin + " " + (e ? e->info.version : "?"));
-  }
+  recording::EpisodeInfo info =
+      recording::episode_info(sc, registry, record_rate(opt), TELEOP_VERSION);
   if (!open_loop.empty()) info.attributes.emplace_back("operator_side", open_loop);
   return info;
 }
@@ -126,11 +108,19 @@ void load_plugins(host::PluginHost& host, BlockRegistry& registry, const QString
 QString default_scenario_name(const BlockRegistry* registry) {
   const QStringList prefs = host::default_scenario_preference();
   if (registry == nullptr) return prefs.first();
-  const bool has_c = registry->find(BlockKind::kRemote, "simbody_arm") != nullptr &&
-                     registry->find(BlockKind::kDevice, "simulated_operator") != nullptr &&
-                     registry->find(BlockKind::kFeedback, "virtual_spring_damper") != nullptr &&
-                     registry->find(BlockKind::kController, "admittance") != nullptr;
-  return has_c ? prefs.first() : prefs.last();
+  // The first embedded scenario whose blocks this build's plugins can all build (the scenario
+  // loader asks the registry; no plugin id is named here).
+  for (const QString& name : prefs) {
+    QFile f(QStringLiteral(":/scenarios/") + name + QStringLiteral(".yaml"));
+    if (!f.open(QIODevice::ReadOnly)) continue;
+    try {
+      load_scenario_text(f.readAll().toStdString(), name.toStdString(), ".", {}, *registry);
+      return name;
+    } catch (const std::exception&) {
+      // a plugin it needs is missing: try the next one
+    }
+  }
+  return prefs.last();
 }
 
 int list_plugins(const QStringList& plugin_dirs) {

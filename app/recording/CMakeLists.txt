@@ -10,7 +10,7 @@ target_include_directories(teleop_h5 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(teleop_h5 PUBLIC teleop_core PkgConfig::HDF5)
 
 add_library(teleop_recording STATIC src/episode_recorder.cpp src/async_recorder.cpp
-  src/episode_reader.cpp)
+  src/episode_reader.cpp src/episode_info.cpp)
 target_link_libraries(teleop_recording PUBLIC teleop_h5 teleop_engine)
 find_package(Threads REQUIRED)
 target_link_libraries(teleop_recording PRIVATE Threads::Threads)

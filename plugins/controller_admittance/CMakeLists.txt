@@ -1,6 +1,6 @@
 # controller_admittance: admittance control with tool gravity compensation and reference
 # saturation (paper, "Robot interaction control"). teleop_admittance is Qt-free; the plugin module
-# is a thin QObject forwarding to make_controller().
+# is the thin QObject that teleop_add_plugin() generates, forwarding to make_controller().
 add_library(teleop_admittance STATIC
   src/admittance_filter.cpp
   src/gravity_compensation.cpp
@@ -14,4 +14,4 @@ teleop_add_plugin(controller_admittance
   LIBRARY teleop_admittance
   INFO_HEADER teleop/admittance/controller.h
   INFO_FUNCTION teleop::admittance::block_info
-  SOURCES plugin.cpp)
+  FACTORY teleop::admittance::make_controller)

@@ -9,4 +9,4 @@ teleop_add_plugin(controller_passthrough
   LIBRARY teleop_passthrough
   INFO_HEADER teleop/passthrough/passthrough.h
   INFO_FUNCTION teleop::passthrough::block_info
-  SOURCES plugin.cpp)
+  FACTORY teleop::passthrough::make_controller)

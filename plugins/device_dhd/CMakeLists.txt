@@ -41,4 +41,4 @@ teleop_add_plugin(device_dhd
   LIBRARY teleop_dhd
   INFO_HEADER teleop/dhd/dhd_device.h
   INFO_FUNCTION teleop::dhd::block_info
-  SOURCES plugin.cpp)
+  FACTORY teleop::dhd::create_device)

@@ -31,4 +31,4 @@ teleop_add_plugin(device_openhaptics
   LIBRARY teleop_openhaptics
   INFO_HEADER teleop/openhaptics/openhaptics_device.h
   INFO_FUNCTION teleop::openhaptics::block_info
-  SOURCES plugin.cpp)
+  FACTORY teleop::openhaptics::create_device)

@@ -6,4 +6,4 @@ teleop_add_plugin(device_replay
   LIBRARY teleop_replay
   INFO_HEADER teleop/replay/replay_device.h
   INFO_FUNCTION teleop::replay::block_info
-  SOURCES plugin.cpp)
+  FACTORY teleop::replay::make_device)

@@ -23,4 +23,4 @@ teleop_add_plugin(device_simulated_operator
   LIBRARY teleop_operator
   INFO_HEADER teleop/operator/simulated_operator.h
   INFO_FUNCTION teleop::op::block_info
-  SOURCES plugin.cpp)
+  FACTORY teleop::op::create_device)

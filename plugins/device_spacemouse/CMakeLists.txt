@@ -26,4 +26,4 @@ teleop_add_plugin(device_spacemouse
   LIBRARY teleop_spacemouse
   INFO_HEADER teleop/spacemouse/spacemouse_device.h
   INFO_FUNCTION teleop::spacemouse::block_info
-  SOURCES plugin.cpp)
+  FACTORY teleop::spacemouse::create_device)

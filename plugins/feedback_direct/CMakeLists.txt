@@ -8,4 +8,4 @@ teleop_add_plugin(feedback_direct
   LIBRARY teleop_feedback_direct
   INFO_HEADER teleop/direct_feedback/direct_feedback.h
   INFO_FUNCTION teleop::direct_feedback::block_info
-  SOURCES plugin.cpp)
+  FACTORY teleop::direct_feedback::make_feedback)

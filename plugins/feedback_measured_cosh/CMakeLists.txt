@@ -8,4 +8,4 @@ teleop_add_plugin(feedback_measured_cosh
   LIBRARY teleop_feedback_measured_cosh
   INFO_HEADER teleop/measured_cosh/measured_cosh.h
   INFO_FUNCTION teleop::measured_cosh::block_info
-  SOURCES plugin.cpp)
+  FACTORY teleop::measured_cosh::make_feedback)

@@ -7,4 +7,4 @@ teleop_add_plugin(feedback_none
   LIBRARY teleop_feedback_none
   INFO_HEADER teleop/no_feedback/no_feedback.h
   INFO_FUNCTION teleop::no_feedback::block_info
-  SOURCES plugin.cpp)
+  FACTORY teleop::no_feedback::make_feedback)

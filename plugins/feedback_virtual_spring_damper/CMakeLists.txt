@@ -9,4 +9,4 @@ teleop_add_plugin(feedback_virtual_spring_damper
   LIBRARY teleop_feedback_virtual_spring_damper
   INFO_HEADER teleop/virtual_spring_damper/virtual_spring_damper.h
   INFO_FUNCTION teleop::virtual_spring_damper::block_info
-  SOURCES plugin.cpp)
+  FACTORY teleop::virtual_spring_damper::make_feedback)

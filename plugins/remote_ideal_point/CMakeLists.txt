@@ -6,4 +6,4 @@ teleop_add_plugin(remote_ideal_point
   LIBRARY teleop_ideal_point
   INFO_HEADER teleop/ideal_point/ideal_point.h
   INFO_FUNCTION teleop::ideal_point::block_info
-  SOURCES plugin.cpp)
+  FACTORY teleop::ideal_point::make_remote)

@@ -8,4 +8,4 @@ teleop_add_plugin(remote_simbody_arm
   LIBRARY teleop_remote_simbody_arm
   INFO_HEADER teleop/remote_simbody_arm/remote_simbody_arm.h
   INFO_FUNCTION teleop::remote_simbody_arm::block_info
-  SOURCES plugin.cpp)
+  FACTORY teleop::remote_simbody_arm::create)

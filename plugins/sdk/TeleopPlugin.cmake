@@ -1,14 +1,20 @@
-# teleop_add_plugin(<target>
+# teleop_add_plugin(<kind>_<name>
 #     LIBRARY <qt-free library target>      the block implementation
-#     INFO_HEADER <header>                  declares the BlockInfo function
+#     INFO_HEADER <header>                  declares the BlockInfo function and the factory
 #     INFO_FUNCTION <ns::function>          returns the BlockInfo (id, kind, version, params)
-#     SOURCES <plugin.cpp>)                 the thin QObject plugin class
+#     FACTORY <ns::function>                (values, ctx) -> std::unique_ptr<block>
+#   | SOURCES <plugin.cpp>)                 a hand-written QObject plugin class instead
 #
 # Generates <target>.json from the library's BlockInfo at build time (one parameter table for the
 # code, the metadata, the scenario loader and the GUI), then builds the Qt plugin module whose
-# Q_PLUGIN_METADATA(FILE "<target>.json") embeds it.
+# Q_PLUGIN_METADATA(FILE "<target>.json") embeds it. With FACTORY the plugin class is generated
+# from plugins/sdk/src/plugin_main.cpp.in for the interface of <kind> (the target's prefix);
+# SOURCES is for a plugin that does more than forward create() (e.g. one with a GUI panel).
 function(teleop_add_plugin target)
-  cmake_parse_arguments(P "" "LIBRARY;INFO_HEADER;INFO_FUNCTION" "SOURCES" ${ARGN})
+  cmake_parse_arguments(P "" "LIBRARY;INFO_HEADER;INFO_FUNCTION;FACTORY" "SOURCES" ${ARGN})
+  if(P_FACTORY AND P_SOURCES OR NOT P_FACTORY AND NOT P_SOURCES)
+    message(FATAL_ERROR "teleop_add_plugin(${target}): give FACTORY or SOURCES, not both")
+  endif()
   file(REMOVE ${TELEOP_PLUGIN_OUTPUT_DIR}/${target}.unavailable.json)  # built after all
   file(RELATIVE_PATH to_libdir /${TELEOP_PLUGIN_SUBDIR} /${CMAKE_INSTALL_LIBDIR})
   set(gen_dir ${CMAKE_CURRENT_BINARY_DIR}/metadata)
@@ -24,6 +30,27 @@ function(teleop_add_plugin target)
     DEPENDS ${target}_metadata
     COMMENT "Generating plugin metadata ${target}.json")
   add_custom_target(${target}_json DEPENDS ${json})
+
+  if(P_FACTORY)
+    string(REGEX MATCH "^(device|controller|feedback|remote)_" prefix ${target})
+    if(NOT prefix)
+      message(FATAL_ERROR "teleop_add_plugin(${target}): the name must be <kind>_<name> with kind "
+                          "device, controller, feedback or remote")
+    endif()
+    string(REGEX REPLACE "_$" "" kind ${prefix})
+    string(SUBSTRING ${kind} 0 1 first)
+    string(TOUPPER ${first} first)
+    string(SUBSTRING ${kind} 1 -1 rest)
+    string(TOUPPER ${kind} kind_upper)
+    set(TELEOP_PLUGIN_TARGET ${target})
+    set(TELEOP_PLUGIN_CLASS ${target}_plugin)
+    set(TELEOP_PLUGIN_BLOCK ${first}${rest})
+    set(TELEOP_PLUGIN_INTERFACE ${first}${rest}Plugin)
+    set(TELEOP_PLUGIN_IID TELEOP_${kind_upper}_PLUGIN_IID)
+    set(TELEOP_PLUGIN_FACTORY ${P_FACTORY})
+    set(P_SOURCES ${gen_dir}/${target}_plugin.cpp)
+    configure_file(${TELEOP_SDK_DIR}/src/plugin_main.cpp.in ${P_SOURCES} @ONLY)
+  endif()
 
   add_library(${target} MODULE ${P_SOURCES})
   add_dependencies(${target} ${target}_json)

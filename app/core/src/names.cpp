@@ -56,4 +56,9 @@ BlockKind block_kind_from_string(const std::string& s) {
   throw std::invalid_argument("unknown block kind '" + s + "'");
 }
 
+std::string capability_of(const BlockInfo& info, std::string_view key) {
+  const auto it = info.capabilities.find(std::string(key));
+  return it == info.capabilities.end() ? std::string() : it->second;
+}
+
 }  // namespace teleop

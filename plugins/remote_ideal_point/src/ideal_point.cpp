@@ -113,6 +113,9 @@ BlockInfo block_info() {
   info.id = "ideal_point";
   info.kind = BlockKind::kRemote;
   info.version = "1.0.0";
+  info.capabilities = {{std::string(capability::kSimulated), "true"},
+                       {std::string(capability::kSurfacePoint), "wall.point"},
+                       {std::string(capability::kSurfaceNormal), "wall.normal"}};
   info.description =
       "Kinematic point robot that reaches the commanded pose exactly, against a planar "
       "spring-damper wall with regularised Coulomb friction (the analytic plant)";

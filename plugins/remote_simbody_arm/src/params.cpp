@@ -33,6 +33,10 @@ BlockInfo block_info() {
   info.id = "simbody_arm";
   info.kind = BlockKind::kRemote;
   info.version = "0.1.0";
+  info.capabilities = {{std::string(capability::kSimulated), "true"},
+                       {std::string(capability::kSurfacePoint), "board.point"},
+                       {std::string(capability::kSurfaceNormal), "board.normal"},
+                       {std::string(capability::kRobotDescription), "urdf"}};
   info.description =
       "UR5e-class arm simulated in Simbody: DLS IK + joint servo at the control rate, chalk "
       "tool, wrist F/T sensor and a blackboard.";

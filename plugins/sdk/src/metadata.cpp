@@ -66,6 +66,13 @@ QJsonObject to_json(const BlockInfo& info) {
     params.append(p);
   }
   o["parameters"] = params;
+  if (!info.capabilities.empty()) {
+    QJsonObject caps;
+    for (const auto& [key, value] : info.capabilities) {
+      caps[QString::fromStdString(key)] = QString::fromStdString(value);
+    }
+    o["capabilities"] = caps;
+  }
   return o;
 }
 
@@ -119,6 +126,17 @@ BlockInfo block_info_from_json(const QJsonObject& meta, int* api) {
     }
     for (const QJsonValue& c : p.value("choices").toArray()) s.choices.push_back(c.toString().toStdString());
     info.params.push_back(std::move(s));
+  }
+  const QJsonValue caps_v = meta.value("capabilities");
+  if (!caps_v.isUndefined() && !caps_v.isObject()) {
+    throw ConfigError((here + ": metadata key 'capabilities' is not an object").toStdString());
+  }
+  const QJsonObject caps = caps_v.toObject();
+  for (auto it = caps.begin(); it != caps.end(); ++it) {
+    if (!it.value().isString()) {
+      throw ConfigError((here + ": capability '" + it.key() + "' is not a string").toStdString());
+    }
+    info.capabilities[it.key().toStdString()] = it.value().toString().toStdString();
   }
   return info;
 }

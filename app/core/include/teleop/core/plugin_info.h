@@ -1,8 +1,10 @@
 #pragma once
 /// \file Self-description of a block implementation: the source of a plugin's JSON metadata.
 #include <functional>
+#include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "teleop/core/blocks.h"
 #include "teleop/core/param.h"
@@ -29,7 +31,25 @@ struct BlockInfo {
   std::string version;      ///< semantic version of the implementation
   std::string description;  ///< one sentence
   ParamTable params;        ///< parameters accepted in the scenario section
+  /// What front ends may ask of the block without knowing its id (keys in `capability`); in the
+  /// metadata JSON as "capabilities". A block without a key simply lacks that capability.
+  std::map<std::string, std::string> capabilities;
 };
+
+/// Capability keys a block may declare (BlockInfo::capabilities), with what the value means.
+namespace capability {
+/// "true" for a simulated plant or device (an episode's `sim` attribute), absent for hardware.
+inline constexpr std::string_view kSimulated = "simulated";
+/// The name of the vec3 parameter holding a point of the contact surface (base frame).
+inline constexpr std::string_view kSurfacePoint = "surface.point";
+/// The name of the vec3 parameter holding the contact surface's outward normal (base frame).
+inline constexpr std::string_view kSurfaceNormal = "surface.normal";
+/// The name of the path parameter holding the robot's URDF, for a front end that draws the arm.
+inline constexpr std::string_view kRobotDescription = "robot_description";
+}  // namespace capability
+
+/// The value of capability `key` of `info`, or an empty string when it lacks it.
+std::string capability_of(const BlockInfo& info, std::string_view key);
 
 /// Factories for each kind; they validate values and may throw ConfigError.
 using DeviceFactoryFn =
