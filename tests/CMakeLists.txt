@@ -4,12 +4,31 @@ include(GoogleTest)
 set(TELEOP_FIXTURE_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/plugin_host/fixture_plugins)
 set(TELEOP_SKIP_TESTS "" CACHE STRING "Test folders not to build (developer convenience)")
 
+# Test timeouts: each test states the time it needs in a plain build; sanitizer presets set
+# TELEOP_TEST_TIMEOUT_SCALE to the slowdown they allow for (docs/reliability.md), one number for
+# the whole suite. Tests without a timeout get ctest's default (the test preset's, a hang guard).
+set(TELEOP_TEST_TIMEOUT_SCALE 1 CACHE STRING "Multiplier on every test's TIMEOUT (sanitizer presets)")
+if(NOT TELEOP_TEST_TIMEOUT_SCALE MATCHES "^[1-9][0-9]*$")
+  message(FATAL_ERROR "TELEOP_TEST_TIMEOUT_SCALE '${TELEOP_TEST_TIMEOUT_SCALE}': expected an integer >= 1")
+endif()
+## teleop_test_timeout(SECONDS TEST...): TIMEOUT of each TEST = SECONDS x TELEOP_TEST_TIMEOUT_SCALE.
+function(teleop_test_timeout seconds)
+  math(EXPR scaled "${seconds} * ${TELEOP_TEST_TIMEOUT_SCALE}")
+  set_tests_properties(${ARGN} PROPERTIES TIMEOUT ${scaled})
+endfunction()
+
 # Every test folder (unit/, engine/, sim/, ...) registers its own targets with gtest_discover_tests.
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT test_dirs)
 foreach(dir ${test_dirs})
   get_filename_component(name ${dir} NAME)
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT name IN_LIST TELEOP_SKIP_TESTS)
+    # A TIMEOUT set directly would not scale: every timeout goes through teleop_test_timeout().
+    file(STRINGS ${dir}/CMakeLists.txt direct REGEX "[ (]TIMEOUT +[0-9$]")
+    if(direct)
+      message(FATAL_ERROR "tests/${name}/CMakeLists.txt sets a TIMEOUT directly ('${direct}'): "
+                          "use teleop_test_timeout(SECONDS TEST...) so sanitizer builds scale it")
+    endif()
     add_subdirectory(${dir})
   endif()
 endforeach()

@@ -13,7 +13,7 @@ function(batch_check name)
   add_test(NAME batch.${name}
     COMMAND ${CMAKE_COMMAND} -DEXE=${exe} -DOUT=${out}/${name} -DSCN=${scn} -DMODE=${name}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_batch.cmake)
-  set_tests_properties(batch.${name} PROPERTIES TIMEOUT 60)
+  teleop_test_timeout(60 batch.${name})
 endfunction()
 batch_check(jobs_identical)
 batch_check(trial_equals_single_run)

@@ -7,4 +7,5 @@ endif()
 add_test(NAME experiment.reduced_batch
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:teleop-console>
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reduced -P ${CMAKE_CURRENT_SOURCE_DIR}/check_reduced.cmake)
-set_tests_properties(experiment.reduced_batch PROPERTIES TIMEOUT 240 LABELS sim)
+set_tests_properties(experiment.reduced_batch PROPERTIES LABELS sim)
+teleop_test_timeout(240 experiment.reduced_batch)

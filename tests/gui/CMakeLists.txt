@@ -31,7 +31,8 @@ if(NOT XVFB_RUN)
 endif()
 add_test(NAME gui.MainWindow
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_gui>)
-set_tests_properties(gui.MainWindow PROPERTIES TIMEOUT 180 LABELS gui
+teleop_test_timeout(180 gui.MainWindow)
+set_tests_properties(gui.MainWindow PROPERTIES LABELS gui
   ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-config")
 execute_process(COMMAND /usr/bin/python3 -c "import h5py, numpy" RESULT_VARIABLE h5py_missing
                 OUTPUT_QUIET ERROR_QUIET)
@@ -41,5 +42,6 @@ if(h5py_missing)
 endif()
 add_test(NAME gui.Recording
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_gui_recording>)
-set_tests_properties(gui.Recording PROPERTIES TIMEOUT 120 LABELS gui
+teleop_test_timeout(120 gui.Recording)
+set_tests_properties(gui.Recording PROPERTIES LABELS gui
   ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-rec;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-rec-config")

@@ -99,7 +99,7 @@ add_test(NAME hdf5.export_csv_columns
 set_tests_properties(hdf5.export_csv_columns PROPERTIES DEPENDS hdf5.export_csv)
 add_test(NAME hdf5.sigkill
   COMMAND bash ${here}/sigkill.sh ${exe} ${demo} ${out}/sigkill ${py} ${here}/check_episode.py)
-set_tests_properties(hdf5.sigkill PROPERTIES TIMEOUT 60)
+teleop_test_timeout(60 hdf5.sigkill)
 
 add_test(NAME hdf5.make_bad COMMAND ${py} ${here}/make_bad.py ${out}/ep.h5 ${out}/bad)
 set_tests_properties(hdf5.make_bad PROPERTIES FIXTURES_REQUIRED hdf5_episode FIXTURES_SETUP hdf5_bad)

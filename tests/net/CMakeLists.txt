@@ -25,8 +25,8 @@ if(TARGET teleop-remote AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_two_process.sh $<TARGET_FILE_DIR:teleop-console>
                      ${PROJECT_SOURCE_DIR}/resources/scenarios/ideal-wall-demo.yaml
                      ${CMAKE_CURRENT_BINARY_DIR}/dds_${mode} ${mode})
-    set_tests_properties(net.dds_two_process_${mode} PROPERTIES LABELS net TIMEOUT 60
-                         RESOURCE_LOCK cpu_realtime)
+    set_tests_properties(net.dds_two_process_${mode} PROPERTIES LABELS net RESOURCE_LOCK cpu_realtime)
+    teleop_test_timeout(60 net.dds_two_process_${mode})
   endforeach()
   find_program(XVFB_RUN xvfb-run)
   if(TARGET teleop-gui AND XVFB_RUN)
@@ -35,8 +35,8 @@ if(TARGET teleop-remote AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_gui.sh $<TARGET_FILE_DIR:teleop-console>
                      ${PROJECT_SOURCE_DIR}/resources/scenarios/ideal-wall-demo.yaml
                      ${CMAKE_CURRENT_BINARY_DIR}/dds_gui)
-    set_tests_properties(net.dds_gui_master PROPERTIES LABELS "net;gui" TIMEOUT 90
-                         RESOURCE_LOCK cpu_realtime)
+    set_tests_properties(net.dds_gui_master PROPERTIES LABELS "net;gui" RESOURCE_LOCK cpu_realtime)
+    teleop_test_timeout(90 net.dds_gui_master)
   endif()
 endif()
 if(TARGET teleop-remote)
@@ -55,11 +55,13 @@ if(TARGET remote_simbody_arm)
                      -DSCENARIO=${PROJECT_SOURCE_DIR}/resources/scenarios/B-virtual-feedback.yaml
                      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/passivity_b_${mode} -DMODE=${mode}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_passivity.cmake)
-    set_tests_properties(net.passivity_scenario_b_${mode} PROPERTIES LABELS "net;sim" TIMEOUT 60)
+    set_tests_properties(net.passivity_scenario_b_${mode} PROPERTIES LABELS "net;sim")
+    teleop_test_timeout(60 net.passivity_scenario_b_${mode})
   endforeach()
   # The shipped delay study: a limit cycle without passivity, at rest with po_pc.
   add_test(NAME net.delay_study_limit_cycle
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_delay_study.sh $<TARGET_FILE_DIR:teleop-console>
                    ${PROJECT_SOURCE_DIR}/resources/scenarios ${CMAKE_CURRENT_BINARY_DIR}/delay_study)
-  set_tests_properties(net.delay_study_limit_cycle PROPERTIES LABELS "net;sim" TIMEOUT 60)
+  set_tests_properties(net.delay_study_limit_cycle PROPERTIES LABELS "net;sim")
+  teleop_test_timeout(60 net.delay_study_limit_cycle)
 endif()

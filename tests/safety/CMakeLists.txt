@@ -12,7 +12,7 @@ function(fault_test name exit outcome check)
             -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/${name} "-DSETS=duration=6;${ARGN}"
             -DEXPECT_EXIT=${exit} -DEXPECT_OUTCOME=${outcome} -DEXPECT_CHECK=${check}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_run.cmake)
-  set_tests_properties(safety.cli_${name} PROPERTIES TIMEOUT 60)
+  teleop_test_timeout(60 safety.cli_${name})
 endfunction()
 fault_test(no_fault 0 success "")
 fault_test(device_dropout 0 success device_stale
