@@ -1,17 +1,61 @@
 #include "teleop/host/plugin_host.h"
 
+#include <dlfcn.h>
+#include <link.h>
+
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 #include <QJsonObject>
 #include <QPluginLoader>
+#include <string>
+#include <vector>
 
 #include "teleop/sdk/metadata.h"
 #include "teleop/sdk/plugin.h"
 
+// ASan (GCC, clang) or LSan (clang): the leak check runs at exit.
+#if defined(__SANITIZE_ADDRESS__)
+#define TELEOP_LEAK_CHECKED_BUILD 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(leak_sanitizer)
+#define TELEOP_LEAK_CHECKED_BUILD 1
+#endif
+#endif
+
 namespace teleop::host {
 
-PluginHost::PluginHost() = default;
+namespace {
+
+#ifdef TELEOP_LEAK_CHECKED_BUILD
+// LeakSanitizer runs after the process's destructors and reads only the globals of libraries still
+// mapped then. Libraries unloaded at exit (Mesa's GL driver: libglvnd dlclose()s it when Qt
+// closes the X display) turn what their globals hold into "leaks" from "<unknown module>".
+// Marking every mapped library RTLD_NODELETE keeps them all until the leak check.
+void keep_libraries_mapped() {
+  std::vector<std::string> names;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, size_t, void* out) {
+        if (info->dlpi_name && info->dlpi_name[0] != '\0') {
+          static_cast<std::vector<std::string>*>(out)->emplace_back(info->dlpi_name);
+        }
+        return 0;
+      },
+      &names);
+  for (const std::string& n : names) dlopen(n.c_str(), RTLD_LAZY | RTLD_NOLOAD | RTLD_NODELETE);
+}
+#endif
+
+}  // namespace
+
+PluginHost::PluginHost() {
+#ifdef TELEOP_LEAK_CHECKED_BUILD
+  // Post routines run first in ~QGuiApplication / ~QCoreApplication, before the platform
+  // integration (and with it the GL driver) is torn down.
+  static const bool registered = (qAddPostRoutine(keep_libraries_mapped), true);
+  (void)registered;
+#endif
+}
 PluginHost::~PluginHost() = default;
 
 namespace {
@@ -33,7 +77,8 @@ BlockRegistry::Factory make_factory(Iface* plugin) {
 static bool running_from_build_tree() {
   const QString build = QFileInfo(QStringLiteral(TELEOP_BUILD_TREE_DIR)).canonicalFilePath();
   const QString exe = QFileInfo(exe_dir()).canonicalFilePath();
-  return !build.isEmpty() && !exe.isEmpty() && (exe + QLatin1Char('/')).startsWith(build + QLatin1Char('/'));
+  return !build.isEmpty() && !exe.isEmpty() &&
+         (exe + QLatin1Char('/')).startsWith(build + QLatin1Char('/'));
 }
 
 QStringList PluginHost::search_path(const QStringList& user_dirs) {
@@ -69,6 +114,9 @@ PluginRecord PluginHost::load_file(const QString& path, BlockRegistry& registry)
   PluginRecord rec;
   rec.path = path;
   auto loader = std::make_unique<QPluginLoader>(path);
+  // Loaded plugins stay mapped until the process ends (RTLD_NODELETE), as Qt's own plugins do:
+  // blocks, panels and factories point into them, and LeakSanitizer names their frames at exit.
+  loader->setLoadHints(QLibrary::PreventUnloadHint);
   auto reject = [&](const QString& why) {
     rec.error = why;
     records_.push_back(rec);
@@ -77,7 +125,8 @@ PluginRecord PluginHost::load_file(const QString& path, BlockRegistry& registry)
   const QJsonObject meta = loader->metaData();  // reads the file; does not run plugin code
   if (meta.isEmpty()) return reject(QStringLiteral("not a Qt plugin (no plugin metadata found)"));
   const QJsonObject md = meta.value(QStringLiteral("MetaData")).toObject();
-  if (md.isEmpty()) return reject(QStringLiteral("plugin has no Teleop Console metadata (MetaData)"));
+  if (md.isEmpty())
+    return reject(QStringLiteral("plugin has no Teleop Console metadata (MetaData)"));
   BlockInfo info;
   int api = -1;
   try {
@@ -107,22 +156,27 @@ PluginRecord PluginHost::load_file(const QString& path, BlockRegistry& registry)
   BlockRegistry::Factory factory;
   switch (info.kind) {
     case BlockKind::kDevice:
-      if (auto* p = qobject_cast<sdk::DevicePlugin*>(obj)) factory = make_factory<sdk::DevicePlugin, DeviceFactoryFn>(p);
+      if (auto* p = qobject_cast<sdk::DevicePlugin*>(obj))
+        factory = make_factory<sdk::DevicePlugin, DeviceFactoryFn>(p);
       break;
     case BlockKind::kController:
-      if (auto* p = qobject_cast<sdk::ControllerPlugin*>(obj)) factory = make_factory<sdk::ControllerPlugin, ControllerFactoryFn>(p);
+      if (auto* p = qobject_cast<sdk::ControllerPlugin*>(obj))
+        factory = make_factory<sdk::ControllerPlugin, ControllerFactoryFn>(p);
       break;
     case BlockKind::kFeedback:
-      if (auto* p = qobject_cast<sdk::FeedbackPlugin*>(obj)) factory = make_factory<sdk::FeedbackPlugin, FeedbackFactoryFn>(p);
+      if (auto* p = qobject_cast<sdk::FeedbackPlugin*>(obj))
+        factory = make_factory<sdk::FeedbackPlugin, FeedbackFactoryFn>(p);
       break;
     case BlockKind::kRemote:
-      if (auto* p = qobject_cast<sdk::RemotePlugin*>(obj)) factory = make_factory<sdk::RemotePlugin, RemoteFactoryFn>(p);
+      if (auto* p = qobject_cast<sdk::RemotePlugin*>(obj))
+        factory = make_factory<sdk::RemotePlugin, RemoteFactoryFn>(p);
       break;
   }
   const bool ok = std::visit([](const auto& f) { return static_cast<bool>(f); }, factory);
   if (!ok) {
     loader->unload();
-    return reject(QStringLiteral("plugin object does not implement the %1 interface").arg(rec.kind));
+    return reject(
+        QStringLiteral("plugin object does not implement the %1 interface").arg(rec.kind));
   }
   instances_.push_back({info.kind, info.id, obj});
   registry.add(std::move(info), std::move(factory), path.toStdString());
@@ -140,9 +194,9 @@ QObject* PluginHost::instance(BlockKind kind, const std::string& id) const {
 }
 
 QString resource_dir() {
-  const QString installed =
-      QDir(exe_dir()).filePath(QStringLiteral("../" TELEOP_DATA_SUBDIR));
-  if (!exe_dir().isEmpty() && QFileInfo(installed).isDir()) return QFileInfo(installed).canonicalFilePath();
+  const QString installed = QDir(exe_dir()).filePath(QStringLiteral("../" TELEOP_DATA_SUBDIR));
+  if (!exe_dir().isEmpty() && QFileInfo(installed).isDir())
+    return QFileInfo(installed).canonicalFilePath();
   return QStringLiteral(TELEOP_SOURCE_RESOURCE_DIR);
 }
 

@@ -18,16 +18,18 @@ namespace teleop::host {
 /// What happened to one plugin file.
 struct PluginRecord {
   QString path;
-  QString id;       ///< from metadata ("" when unreadable)
+  QString id;  ///< from metadata ("" when unreadable)
   QString kind;
   QString version;
   bool loaded = false;
-  QString error;    ///< why it was rejected (empty when loaded)
+  QString error;  ///< why it was rejected (empty when loaded)
 };
 
-/// Plugin search and loading.
+/// Plugin search and loading. Loaded plugins stay mapped until the process ends.
 class PluginHost {
  public:
+  /// In ASan/LSan builds the first host also makes sure that every library mapped when the
+  /// QCoreApplication is destroyed stays mapped until LeakSanitizer's check at exit.
   PluginHost();
   ~PluginHost();
   PluginHost(const PluginHost&) = delete;
