@@ -96,6 +96,8 @@ std::unique_ptr<Device> create_device(const ParamValues& values, const BlockCont
         "device.spacemouse: already open in this process (libspnav allows one connection)");
   }
   if (spnav_open() == -1) {
+    // Nothing to close: a failed spnav_open() leaves no socket, and spnav_close() would return -1
+    // without freeing the 48 bytes libspnav 1.0 keeps from it (tests/sanitizers/lsan.supp).
     g_open.store(false);
     throw ConfigError(
         "device.spacemouse: cannot connect to spacenavd (is it running? start it with "
