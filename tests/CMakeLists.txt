@@ -16,6 +16,12 @@ function(teleop_test_timeout seconds)
   math(EXPR scaled "${seconds} * ${TELEOP_TEST_TIMEOUT_SCALE}")
   set_tests_properties(${ARGN} PROPERTIES TIMEOUT ${scaled})
 endfunction()
+## teleop_scaled_timeout(SECONDS): sets scaled_timeout in the caller, for gtest_discover_tests()'s
+## PROPERTIES (discovered tests cannot be named at configure time): `TIMEOUT ${scaled_timeout}`.
+function(teleop_scaled_timeout seconds)
+  math(EXPR scaled "${seconds} * ${TELEOP_TEST_TIMEOUT_SCALE}")
+  set(scaled_timeout ${scaled} PARENT_SCOPE)
+endfunction()
 
 # Every test folder (unit/, engine/, sim/, ...) registers its own targets with gtest_discover_tests.
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
@@ -25,6 +31,7 @@ foreach(dir ${test_dirs})
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT name IN_LIST TELEOP_SKIP_TESTS)
     # A TIMEOUT set directly would not scale: every timeout goes through teleop_test_timeout().
     file(STRINGS ${dir}/CMakeLists.txt direct REGEX "[ (]TIMEOUT +[0-9$]")
+    list(FILTER direct EXCLUDE REGEX "TIMEOUT +\\$\\{scaled_timeout\\}")
     if(direct)
       message(FATAL_ERROR "tests/${name}/CMakeLists.txt sets a TIMEOUT directly ('${direct}'): "
                           "use teleop_test_timeout(SECONDS TEST...) so sanitizer builds scale it")

@@ -118,7 +118,8 @@ void load_plugins(host::PluginHost& host, BlockRegistry& registry, const QString
   host.load_all(host::PluginHost::search_path(dirs), registry);
   if (!report) return;
   for (const auto& r : host.records()) {
-    if (!r.loaded) print_err(QStringLiteral("warning: plugin %1 skipped: %2").arg(r.path, r.error));
+    if (!r.loaded && r.built)
+      print_err(QStringLiteral("warning: plugin %1 skipped: %2").arg(r.path, r.error));
   }
 }
 
@@ -143,8 +144,8 @@ int list_plugins(const QStringList& plugin_dirs) {
   for (const auto& r : host.records()) {
     std::printf("%-24s %-9s %-11s %-8s %s\n", qPrintable(r.id.isEmpty() ? "?" : r.id),
                 qPrintable(r.version.isEmpty() ? "?" : r.version),
-                qPrintable(r.kind.isEmpty() ? "?" : r.kind), r.loaded ? "loaded" : "FAILED",
-                qPrintable(r.path));
+                qPrintable(r.kind.isEmpty() ? "?" : r.kind),
+                r.loaded ? "loaded" : (r.built ? "FAILED" : "missing"), qPrintable(r.path));
     if (!r.loaded) std::printf("%-24s reason: %s\n", "", qPrintable(r.error));
   }
   return 0;
@@ -241,6 +242,8 @@ int run_headless(const HeadlessOptions& opt) {
       open_loop = replace_device(scenario, registry, opt.replay_device);
     Session session(scenario, registry, host::resource_dir().toStdString());
     RunWriter writer(out_dir.toStdString(), scenario);
+    if (const std::string peer = session.link().peer(); !peer.empty() && !opt.quiet)
+      std::printf("connected  %s\n", peer.c_str());  // who is on the other side (dds)
     if (!open_loop.empty()) {
       writer.annotate("operator_side", open_loop);
       if (!opt.quiet) std::printf("operator   %s\n", open_loop.c_str());
@@ -289,6 +292,9 @@ int run_headless(const HeadlessOptions& opt) {
             static_cast<long long>(ls.to_master_sent), static_cast<long long>(ls.to_remote_lost),
             static_cast<long long>(ls.to_master_lost),
             static_cast<long long>(ls.bad_packets + session.link_bad_packets()));
+      if (ls.foreign + ls.replayed > 0)
+        std::printf("           dropped: %lld from other remotes or sessions, %lld replayed\n",
+                    static_cast<long long>(ls.foreign), static_cast<long long>(ls.replayed));
     }
     return session.outcome() == Outcome::kSuccess ? 0 : 1;
   } catch (const ScenarioError& e) {

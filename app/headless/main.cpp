@@ -12,6 +12,7 @@
 
 #include "batch_run.h"
 #include "headless_run.h"
+#include "keystore_command.h"
 #include "run_loop.h"
 #include "teleop/net/dds.h"
 
@@ -52,6 +53,8 @@ int run_gui(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (teleop::app::is_keystore_command(argc, argv))  // docs/network.md#security
+    return teleop::app::run_keystore_command(argc, argv);
   if (const int rc = run_gui(argc, argv); rc >= 0) return rc;
   QCoreApplication app(argc, argv);
   QCoreApplication::setApplicationName(QStringLiteral("teleop-console"));
@@ -69,7 +72,9 @@ int main(int argc, char** argv) {
           "                 --out DIR [--shard i/n] [--seed BASE] [--duration S] [--set k=v ...]\n"
           "  runs N trials per scenario (seed BASE+k, BASE default 1) on J threads and writes\n"
           "  DIR/results.csv, timing.csv, summary.json, batch.json, trials/<scenario>/seed-<s>/.\n"
-          "  teleop-console --merge DIR1 DIR2 ... --out OUT  combines shard folders.")
+          "  teleop-console --merge DIR1 DIR2 ... --out OUT  combines shard folders.\n\n"
+          "DDS Security keystore (docs/network.md; teleop-console keystore --help):\n"
+          "  teleop-console keystore create DIR | add-identity NAME --keystore DIR | check ...")
           .arg(teleop::app::default_scenario_name()));
   cli.addHelpOption();
   cli.addVersionOption();
@@ -95,6 +100,12 @@ int main(int argc, char** argv) {
   const QCommandLineOption shard(QStringLiteral("shard"),
                                  QStringLiteral("Batch: run only slice i of n of the trial list."),
                                  QStringLiteral("i/n"));
+  const QCommandLineOption claims(
+      QStringLiteral("claims"),
+      QStringLiteral("Batch/merge: check the claims of FILE (a path or a name in the installed "
+                     "claims folder), or none; default: every installed claims file whose "
+                     "scenarios the batch runs (docs/batch.md)."),
+      QStringLiteral("FILE"));
   const QCommandLineOption merge(
       QStringLiteral("merge"),
       QStringLiteral("Merge the batch folders given as arguments into --out."));
@@ -116,7 +127,7 @@ int main(int argc, char** argv) {
   const auto& [scenario, seed, duration, set, plugin_path, out, quiet, record] = run;
   cli.addOption(headless);
   run.add_to(cli);
-  cli.addOptions({list, params, batch, scenarios, trials, jobs, shard, merge, record_rate,
+  cli.addOptions({list, params, batch, scenarios, trials, jobs, shard, claims, merge, record_rate,
                   replay_device, export_csv});
   const teleop::host::GuiOptions gui;  // listed in --help, refused below
   gui.add_to(cli);
@@ -143,11 +154,12 @@ int main(int argc, char** argv) {
     teleop::app::MergeOptions mo;
     mo.inputs = cli.positionalArguments();
     mo.out_dir = cli.value(out);
+    mo.claims = cli.value(claims);
     mo.quiet = cli.isSet(quiet);
     mo.command = command;
     return teleop::app::run_merge(mo);
   }
-  for (const auto* o : {&scenarios, &trials, &jobs, &shard}) {
+  for (const auto* o : {&scenarios, &trials, &jobs, &shard, &claims}) {
     if (!cli.isSet(batch) && cli.isSet(*o)) {
       std::fprintf(stderr, "teleop-console: error: --%s needs --batch (see --help)\n",
                    qPrintable(o->names().first()));
@@ -189,6 +201,7 @@ int main(int argc, char** argv) {
     bo.duration = optional_value(duration);
     bo.sets = cli.values(set);
     bo.plugin_dirs = cli.values(plugin_path);
+    bo.claims = cli.value(claims);
     bo.quiet = cli.isSet(quiet);
     bo.command = command;
     if (cli.isSet(scenario)) {
