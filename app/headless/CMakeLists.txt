@@ -1,12 +1,14 @@
 # teleop-console: entry point and headless mode. Links QtCore only (never Widgets or OpenGL).
 # The batch tables (results.csv, summary.json, quantiles) are a Qt-free library, unit-tested in
 # tests/batch.
-add_library(teleop_batch_tables STATIC batch_results.cpp batch_summary.cpp batch_claims.cpp)
+add_library(teleop_batch_tables STATIC batch_results.cpp batch_summary.cpp batch_claims.cpp
+  batch_sweep.cpp)
 target_include_directories(teleop_batch_tables PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teleop_batch_tables PUBLIC teleop_engine PRIVATE yaml-cpp)
 
 add_executable(teleop-console main.cpp headless_run.cpp run_loop.cpp
-  batch_plan.cpp batch_manifest.cpp batch_run.cpp batch_merge.cpp progress.cpp report_tool.cpp
+  batch_plan.cpp batch_manifest.cpp batch_run.cpp batch_merge.cpp batch_slurm.cpp progress.cpp
+  report_tool.cpp
   keystore_command.cpp)
 target_link_libraries(teleop-console PRIVATE
   teleop_batch_tables teleop_plugin_host teleop_recording teleop_net teleop_keystore teleop_engine

@@ -37,11 +37,26 @@ void write_manifest(const QString& path, const Manifest& m) {
   o[QStringLiteral("shard")] = m.shard ? QJsonValue(*m.shard) : QJsonValue(QJsonValue::Null);
   o[QStringLiteral("jobs")] = m.jobs;
   o[QStringLiteral("overrides")] = QJsonArray::fromStringList(m.overrides);
+  if (m.sweep.active()) {
+    QJsonArray keys, points;
+    for (const auto& k : m.sweep.keys) keys.append(QString::fromStdString(k));
+    for (const auto& point : m.sweep.points) {
+      QJsonArray values;
+      for (const auto& v : point) values.append(QString::fromStdString(v));
+      points.append(values);
+    }
+    o[QStringLiteral("sweep")] =
+        QJsonObject{{QStringLiteral("mode"), m.sweep.zip ? QStringLiteral("zip") : "product"},
+                    {QStringLiteral("keys"), keys},
+                    {QStringLiteral("points"), points}};
+  }
   QJsonArray trials;
   for (const auto& t : m.trial_list) {
-    trials.append(QJsonObject{{QStringLiteral("scenario"), m.scenarios[t.scenario_index].stem},
-                              {QStringLiteral("trial"), t.trial},
-                              {QStringLiteral("seed"), QString::number(t.seed)}});
+    QJsonObject e{{QStringLiteral("scenario"), m.scenarios[t.scenario_index].stem},
+                  {QStringLiteral("trial"), t.trial},
+                  {QStringLiteral("seed"), QString::number(t.seed)}};
+    if (m.sweep.active()) e[QStringLiteral("point")] = t.point;
+    trials.append(e);
   }
   o[QStringLiteral("trial_list")] = trials;
   if (!m.merged_from.isEmpty())
@@ -84,12 +99,29 @@ Manifest read_manifest(const QString& path) {
   if (o[QStringLiteral("shard")].isString()) m.shard = o[QStringLiteral("shard")].toString();
   m.jobs = o[QStringLiteral("jobs")].toInt();
   for (const auto& v : o[QStringLiteral("overrides")].toArray()) m.overrides << v.toString();
+  if (o[QStringLiteral("sweep")].isObject()) {
+    const QJsonObject sw = o[QStringLiteral("sweep")].toObject();
+    m.sweep.zip = sw[QStringLiteral("mode")].toString() == QStringLiteral("zip");
+    for (const auto& k : sw[QStringLiteral("keys")].toArray())
+      m.sweep.keys.push_back(k.toString().toStdString());
+    for (const auto& point : sw[QStringLiteral("points")].toArray()) {
+      std::vector<std::string> values;
+      for (const auto& v : point.toArray()) values.push_back(v.toString().toStdString());
+      if (values.size() != m.sweep.keys.size())
+        throw BatchInputError(
+            (path + ": sweep point with the wrong number of values").toStdString());
+      m.sweep.points.push_back(values);
+    }
+    if (m.sweep.points.empty() && m.sweep.active())
+      throw BatchInputError((path + ": sweep without points").toStdString());
+  }
   for (const auto& v : o[QStringLiteral("trial_list")].toArray()) {
     const QJsonObject t = v.toObject();
     const int idx = static_cast<int>(stems.indexOf(t[QStringLiteral("scenario")].toString()));
     if (idx < 0) throw BatchInputError((path + ": trial of an unknown scenario").toStdString());
     m.trial_list.push_back({idx, t[QStringLiteral("trial")].toInt(),
-                            t[QStringLiteral("seed")].toString().toULongLong(), 0});
+                            t[QStringLiteral("seed")].toString().toULongLong(), 0,
+                            t[QStringLiteral("point")].toInt()});
   }
   for (const auto& v : o[QStringLiteral("merged_from")].toArray()) m.merged_from << v.toString();
   return m;

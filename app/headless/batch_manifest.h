@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "batch_plan.h"
+#include "batch_sweep.h"
 
 namespace teleop::app {
 
@@ -33,6 +34,7 @@ struct Manifest {
   std::optional<QString> shard;  ///< "i/n"
   int jobs = 1;
   QStringList overrides;  ///< duration and --set overrides, in order (the seed is per trial)
+  Sweep sweep;            ///< --sweep points (inactive: none)
   std::vector<PlannedTrial> trial_list;  ///< of this folder (scenario_index, trial, seed)
   QStringList merged_from;               ///< input folders of a merge
 };

@@ -2,9 +2,12 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <set>
+#include <tuple>
 
 #include "batch_manifest.h"
 #include "batch_run.h"
@@ -15,11 +18,14 @@ namespace teleop::app {
 
 namespace {
 
+// A trial's identity in a batch: scenario stem, sweep point, seed.
+using TrialKey = std::tuple<std::string, int, std::uint64_t>;
+
 struct Input {
   QString dir;
   Manifest manifest;
   std::vector<ResultsRow> rows;
-  std::map<std::pair<std::string, std::uint64_t>, std::optional<double>> wall;
+  std::map<TrialKey, std::optional<double>> wall;
 };
 
 QString file_in(const QString& dir, const char* name) {
@@ -34,15 +40,23 @@ std::string read_input(const QString& path) {
   }
 }
 
+// Reads a folder's tables; with a sweep, those of each point folder (unswept format).
 Input read_input_dir(const QString& dir) {
   Input in;
   in.dir = dir;
   in.manifest = read_manifest(file_in(dir, "batch.json"));
+  const Sweep& sweep = in.manifest.sweep;
   try {
-    const QString results = file_in(dir, "results.csv"), timing = file_in(dir, "timing.csv");
-    in.rows = parse_results_csv(read_input(results), results.toStdString());
-    for (auto& [key, w] : parse_timing_csv(read_input(timing), timing.toStdString())) {
-      in.wall[key] = w;
+    for (int p = 0; p < sweep.point_count(); ++p) {
+      const QString at = QDir(dir).filePath(QString::fromStdString(point_folder(sweep, p)));
+      const QString results = file_in(at, "results.csv"), timing = file_in(at, "timing.csv");
+      for (ResultsRow& row : parse_results_csv(read_input(results), results.toStdString())) {
+        row.point = p;
+        in.rows.push_back(row);
+      }
+      for (auto& [key, w] : parse_timing_csv(read_input(timing), timing.toStdString())) {
+        in.wall[{key.first, p, key.second}] = w;
+      }
     }
   } catch (const BatchInputError&) {
     throw;
@@ -78,6 +92,14 @@ void check_compatible(const Input& a, const Input& b) {
   }
   const QString oa = a.manifest.overrides.join(' '), ob = b.manifest.overrides.join(' ');
   if (oa != ob) refuse(QStringLiteral("overrides"), oa, ob);
+  const auto sweep_text = [](const Sweep& s) {
+    QString t = s.zip ? QStringLiteral("zip") : QStringLiteral("product");
+    for (int p = 0; p < s.point_count(); ++p)
+      t += " [" + QString::fromStdString(s.describe(p)) + "]";
+    return s.active() ? t : QStringLiteral("none");
+  };
+  const QString wa = sweep_text(a.manifest.sweep), wb = sweep_text(b.manifest.sweep);
+  if (wa != wb) refuse(QStringLiteral("sweeps"), wa, wb);
   for (size_t i = 0; i < a.manifest.scenarios.size(); ++i) {
     const auto &x = a.manifest.scenarios[i], &y = b.manifest.scenarios[i];
     if (x.sha256 != y.sha256) refuse(QStringLiteral("%1 files").arg(x.stem), x.sha256, y.sha256);
@@ -87,14 +109,15 @@ void check_compatible(const Input& a, const Input& b) {
 TrialResult load_trial(const Input& in, const ResultsRow& row, int scenario_index) {
   TrialResult r;
   r.scenario_index = scenario_index;
+  r.point = row.point;
   r.scenario = row.scenario;
   r.trial = row.trial;
   r.seed = row.seed;
   r.outcome = row.outcome;
-  const auto w = in.wall.find({row.scenario, row.seed});
+  const auto w = in.wall.find({row.scenario, row.point, row.seed});
   if (w != in.wall.end()) r.wall_seconds = w->second;
-  const QString dir = QDir(in.dir).filePath(
-      QStringLiteral("trials/%1/seed-%2").arg(QString::fromStdString(row.scenario)).arg(row.seed));
+  const QString dir = trial_folder(in.dir, in.manifest.sweep, row.point,
+                                   QString::fromStdString(row.scenario), row.seed);
   if (row.outcome == "error") {
     r.error = read_input(QDir(dir).filePath(QStringLiteral("error.txt")));
     while (!r.error.empty() && r.error.back() == '\n') r.error.pop_back();
@@ -111,6 +134,56 @@ TrialResult load_trial(const Input& in, const ResultsRow& row, int scenario_inde
   return r;
 }
 
+// Trials of the batch that no input has, by the shard that should have run them, and how to
+// rerun those shards (a Slurm batch's submit script, when the output folder has one).
+void report_missing_trials(const QString& out, const std::vector<Input>& inputs,
+                           const std::vector<TrialResult>& results, bool quiet) {
+  const Manifest& first = inputs.front().manifest;
+  std::set<TrialKey> present;
+  for (const TrialResult& r : results) present.insert({r.scenario, r.point, r.seed});
+  int shards = -1;  // the inputs' common shard count, 0 if they are not shards of one split
+  for (const Input& in : inputs) {
+    const int n = in.manifest.shard ? in.manifest.shard->section('/', 1).toInt() : 0;
+    shards = shards < 0 || n == shards ? n : 0;
+  }
+  shards = std::max(shards, 0);
+  const std::vector<PlannedTrial> all =
+      plan_trials(static_cast<int>(first.scenarios.size()), first.trials, first.base_seed, Shard{},
+                  first.sweep.point_count());
+  std::map<int, QStringList> missing;  // shard (1-based, 0: unknown) -> trials
+  size_t count = 0;
+  for (const PlannedTrial& t : all) {
+    const std::string stem =
+        first.scenarios[static_cast<size_t>(t.scenario_index)].stem.toStdString();
+    if (present.count({stem, t.point, t.seed})) continue;
+    ++count;
+    QString name = QString::fromStdString(stem);
+    if (first.sweep.active()) name += QStringLiteral(" point %1").arg(t.point);
+    missing[shards ? t.global_index % shards + 1 : 0]
+        << name + QStringLiteral(" seed %1").arg(t.seed);
+  }
+  if (count == 0 || quiet) return;
+  print_console_error(QStringLiteral("warning: merged %1 of the batch's %2 trials; missing %3:")
+                          .arg(results.size())
+                          .arg(all.size())
+                          .arg(count));
+  QStringList tasks;
+  for (const auto& [shard, trials] : missing) {
+    const QString head =
+        shard ? QStringLiteral("shard %1/%2").arg(shard).arg(shards) : QStringLiteral("trials");
+    std::fprintf(stderr, "  %s: %s\n", qPrintable(head), qPrintable(trials.join(", ")));
+    if (shard) tasks << QString::number(shard - 1);
+  }
+  const QString submit = QDir(out).filePath(QStringLiteral("slurm/submit.sh"));
+  if (QFileInfo::exists(submit) && !tasks.isEmpty()) {
+    std::fprintf(stderr, "  rerun them (and merge again) with: %s %s\n",
+                 qPrintable(QFileInfo(submit).absoluteFilePath()), qPrintable(tasks.join(',')));
+  } else if (shards) {
+    std::fprintf(stderr, "  rerun the batch with --shard i/%d for each shard i above, then merge\n",
+                 shards);
+  }
+}
+
 }  // namespace
 
 int run_merge(const MergeOptions& opt) {
@@ -122,7 +195,7 @@ int run_merge(const MergeOptions& opt) {
     if (opt.inputs.isEmpty()) throw BatchInputError("--merge needs at least one folder");
     if (out.isEmpty()) throw BatchInputError("--merge needs --out OUT");
     const QString out_abs = QFileInfo(out).absoluteFilePath();
-    std::map<std::pair<std::string, std::uint64_t>, QString> owner;
+    std::map<TrialKey, QString> owner;
     for (const QString& dir : opt.inputs) {
       if (QFileInfo(dir).absoluteFilePath() == out_abs) {
         throw BatchInputError(("--out " + out + " is also an input folder").toStdString());
@@ -138,10 +211,12 @@ int run_merge(const MergeOptions& opt) {
           throw BatchInputError(csv.toStdString() + ": scenario '" + row.scenario +
                                 "' is not in its batch.json");
         }
-        const auto [it, fresh] = owner.emplace(std::make_pair(row.scenario, row.seed), csv);
+        const auto [it, fresh] = owner.emplace(TrialKey{row.scenario, row.point, row.seed}, csv);
         if (!fresh) {
+          const QString at =
+              in.manifest.sweep.active() ? QStringLiteral(" point %1").arg(row.point) : QString();
           throw BatchInputError(("cannot merge: trial " + QString::fromStdString(row.scenario) +
-                                 " seed " + QString::number(row.seed) + " is in both " +
+                                 at + " seed " + QString::number(row.seed) + " is in both " +
                                  it->second + " and " + csv)
                                     .toStdString());
         }
@@ -171,30 +246,26 @@ int run_merge(const MergeOptions& opt) {
     QDir().mkpath(out);
     for (size_t i = 0; i < results.size(); ++i) {
       const TrialResult& r = results[i];
-      const QString rel =
-          QStringLiteral("trials/%1/seed-%2").arg(QString::fromStdString(r.scenario)).arg(r.seed);
-      const fs::path to = QDir(out).filePath(rel).toStdString();
+      const QString stem = QString::fromStdString(r.scenario);
+      const fs::path to = trial_folder(out, first.sweep, r.point, stem, r.seed).toStdString();
       fs::remove_all(to);
       fs::create_directories(to);
-      const fs::path from = QDir(inputs[source[i]].dir).filePath(rel).toStdString();
+      const fs::path from =
+          trial_folder(inputs[source[i]].dir, first.sweep, r.point, stem, r.seed).toStdString();
       fs::copy(from, to, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
       failed = failed || r.outcome == "error" || r.outcome == "interrupted";
     }
-    write_batch_tables(out, info, results, find_claims(opt.claims, info.scenarios), opt.quiet);
+    write_batch_tables(out, info, results, find_claims(opt.claims, info.scenarios), opt.quiet,
+                       first.sweep);
     for (const TrialResult& r : results)
-      m.trial_list.push_back({r.scenario_index, r.trial, r.seed, 0});
+      m.trial_list.push_back({r.scenario_index, r.trial, r.seed, 0, r.point});
     for (const Input& in : inputs) m.merged_from << QFileInfo(in.dir).absoluteFilePath();
     write_manifest(QDir(out).filePath(QStringLiteral("batch.json")), m);
   } catch (const std::exception& e) {
     print_console_error(QStringLiteral("error: ") + QString::fromStdString(e.what()));
     return 2;
   }
-  const size_t expected = first.scenarios.size() * static_cast<size_t>(first.trials);
-  if (results.size() < expected && !opt.quiet) {
-    print_console_error(QStringLiteral("warning: merged %1 of the batch's %2 trials")
-                            .arg(results.size())
-                            .arg(expected));
-  }
+  report_missing_trials(out, inputs, results, opt.quiet);
   if (!opt.quiet) {
     std::printf("merged     %zu trial(s) from %lld folder(s)\nresults    %s\n", results.size(),
                 static_cast<long long>(inputs.size()),

@@ -92,13 +92,15 @@ Shard parse_shard(const QString& text) {
 }
 
 std::vector<PlannedTrial> plan_trials(int scenario_count, int trials, std::uint64_t base_seed,
-                                      const Shard& shard) {
+                                      const Shard& shard, int points) {
   std::vector<PlannedTrial> out;
   int g = 0;
-  for (int s = 0; s < scenario_count; ++s) {
-    for (int k = 0; k < trials; ++k, ++g) {
-      if (g % shard.count != shard.index - 1) continue;
-      out.push_back({s, k, base_seed + static_cast<std::uint64_t>(k), g});
+  for (int p = 0; p < points; ++p) {
+    for (int s = 0; s < scenario_count; ++s) {
+      for (int k = 0; k < trials; ++k, ++g) {
+        if (g % shard.count != shard.index - 1) continue;
+        out.push_back({s, k, base_seed + static_cast<std::uint64_t>(k), g, p});
+      }
     }
   }
   return out;

@@ -49,12 +49,14 @@ struct PlannedTrial {
   int scenario_index = 0;
   int trial = 0;  ///< k: seed = base_seed + k
   std::uint64_t seed = 0;
-  int global_index = 0;  ///< position in the unsharded list (scenario-major)
+  int global_index = 0;  ///< position in the unsharded list (point-, then scenario-major)
+  int point = 0;         ///< sweep point (0 without a sweep)
 };
 
-/// The trial list: for each scenario in order, k = 0..trials-1 with seed = base_seed + k;
-/// with a shard, only the global indices g with g % n == i - 1.
+/// The trial list: for each sweep point, for each scenario in order, k = 0..trials-1 with
+/// seed = base_seed + k (every point sees the same operators); with a shard, only the global
+/// indices g with g % n == i - 1.
 std::vector<PlannedTrial> plan_trials(int scenario_count, int trials, std::uint64_t base_seed,
-                                      const Shard& shard);
+                                      const Shard& shard, int points = 1);
 
 }  // namespace teleop::app

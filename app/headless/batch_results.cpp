@@ -197,6 +197,7 @@ ParsedMetrics parse_metrics_json(const std::string& text) {
 
 void sort_results(std::vector<TrialResult>& results) {
   std::stable_sort(results.begin(), results.end(), [](const TrialResult& a, const TrialResult& b) {
+    if (a.point != b.point) return a.point < b.point;
     return a.scenario_index != b.scenario_index ? a.scenario_index < b.scenario_index
                                                 : a.seed < b.seed;
   });
@@ -219,14 +220,22 @@ std::string format_number(std::optional<double> x) {
   return std::string(buf, format_log_number(*x, buf));
 }
 
-std::string results_csv(const std::vector<TrialResult>& results) {
+std::string results_csv(const std::vector<TrialResult>& results, const Sweep& sweep) {
   const auto cols = metric_columns(results);
   std::string s = "scenario,trial,seed,outcome";
+  if (sweep.active()) {
+    s += ",point";
+    for (const auto& k : sweep.keys) s += "," + csv_cell(k);
+  }
   for (const auto& c : cols) s += "," + c;
   s += "\n";
   for (const auto& r : results) {
     s +=
         r.scenario + "," + std::to_string(r.trial) + "," + std::to_string(r.seed) + "," + r.outcome;
+    if (sweep.active()) {
+      s += "," + std::to_string(r.point);
+      for (const auto& v : sweep.points.at(static_cast<size_t>(r.point))) s += "," + csv_cell(v);
+    }
     for (const auto& c : cols) {
       const auto it = std::find_if(r.metrics.begin(), r.metrics.end(),
                                    [&](const MetricEntry& m) { return m.first == c; });
@@ -237,10 +246,12 @@ std::string results_csv(const std::vector<TrialResult>& results) {
   return s;
 }
 
-std::string timing_csv(const std::vector<TrialResult>& results) {
-  std::string s = "scenario,seed,wall_seconds\n";
+std::string timing_csv(const std::vector<TrialResult>& results, const Sweep& sweep) {
+  std::string s =
+      sweep.active() ? "scenario,point,seed,wall_seconds\n" : "scenario,seed,wall_seconds\n";
   for (const auto& r : results) {
-    s += r.scenario + "," + std::to_string(r.seed) + "," + format_number(r.wall_seconds) + "\n";
+    s += r.scenario + "," + (sweep.active() ? std::to_string(r.point) + "," : "") +
+         std::to_string(r.seed) + "," + format_number(r.wall_seconds) + "\n";
   }
   return s;
 }

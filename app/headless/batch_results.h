@@ -7,6 +7,8 @@
 #include <utility>
 #include <vector>
 
+#include "batch_sweep.h"
+
 namespace teleop::app {
 
 /// A metric as read from metrics.json: key (nested objects flattened as "a.b") and value
@@ -16,6 +18,7 @@ using MetricEntry = std::pair<std::string, std::optional<double>>;
 /// What one trial produced.
 struct TrialResult {
   int scenario_index = 0;  ///< position of the scenario in the batch's --scenarios list
+  int point = 0;           ///< sweep point (0 without a sweep)
   std::string scenario;    ///< scenario file stem
   int trial = 0;           ///< k, 0-based index within the scenario (seed = base + k)
   std::uint64_t seed = 0;
@@ -41,7 +44,7 @@ struct ParsedMetrics {
 /// strings and booleans are skipped). Throws std::runtime_error on malformed JSON.
 ParsedMetrics parse_metrics_json(const std::string& text);
 
-/// Sorts results by scenario order, then seed.
+/// Sorts results by sweep point, then scenario order, then seed.
 void sort_results(std::vector<TrialResult>& results);
 
 /// Metric column names: the union of every result's metric keys, in first-seen order over
@@ -52,11 +55,14 @@ std::vector<std::string> metric_columns(const std::vector<TrialResult>& results)
 /// non-finite values.
 std::string format_number(std::optional<double> x);
 
-/// results.csv text: `scenario,trial,seed,outcome,<metric columns>`, one row per result.
-std::string results_csv(const std::vector<TrialResult>& results);
+/// results.csv text: `scenario,trial,seed,outcome,<metric columns>`, one row per result; with
+/// an active `sweep`, `point` and one column per swept key (the value as given) follow
+/// `outcome`.
+std::string results_csv(const std::vector<TrialResult>& results, const Sweep& sweep = {});
 
-/// timing.csv text: `scenario,seed,wall_seconds`.
-std::string timing_csv(const std::vector<TrialResult>& results);
+/// timing.csv text: `scenario,seed,wall_seconds`; with an active `sweep`,
+/// `scenario,point,seed,wall_seconds`.
+std::string timing_csv(const std::vector<TrialResult>& results, const Sweep& sweep = {});
 
 /// One row of a results.csv as read back by --merge.
 struct ResultsRow {
@@ -64,6 +70,7 @@ struct ResultsRow {
   int trial = 0;
   std::uint64_t seed = 0;
   std::string outcome;
+  int point = 0;  ///< set by the reader from the point folder the file is in
 };
 
 /// Parses results.csv text (only the first four columns). Throws std::runtime_error naming

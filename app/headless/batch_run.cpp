@@ -25,6 +25,31 @@ namespace teleop::app {
 
 namespace {
 
+// --sweep/--sweep-zip: the grid; a key also given by --set or --duration is refused.
+Sweep parse_sweep_options(const BatchOptions& opt) {
+  if (opt.sweep_zip && opt.sweeps.isEmpty()) throw BatchInputError("--sweep-zip needs --sweep");
+  try {
+    std::vector<SweepList> lists;
+    for (const QString& s : opt.sweeps) lists.push_back(parse_sweep_list(s.toStdString()));
+    Sweep sweep = make_sweep(lists, opt.sweep_zip);
+    for (const std::string& k : sweep.keys) {
+      const QString key = QString::fromStdString(k);
+      if (k == "duration" && opt.duration) {
+        throw BatchInputError("--sweep duration: the batch also has --duration; give one");
+      }
+      for (const QString& set : opt.sets) {
+        if (set.section(QLatin1Char('='), 0, 0).trimmed() == key) {
+          throw BatchInputError("--sweep " + k + ": also given as --set " + set.toStdString() +
+                                "; give one");
+        }
+      }
+    }
+    return sweep;
+  } catch (const SweepError& e) {
+    throw BatchInputError(e.what());
+  }
+}
+
 int parse_count(const QString& text, const char* option) {
   bool ok = false;
   const int n = text.toInt(&ok);
@@ -47,6 +72,7 @@ struct Plan {
   int trials = 1, jobs = 1;
   std::uint64_t base_seed = 1;
   std::optional<Shard> shard;
+  Sweep sweep;
   QStringList overrides;  // duration + --set, without the seed
   std::vector<PlannedTrial> trials_list;
   std::vector<Scenario> loaded;  // one per planned trial
@@ -71,14 +97,33 @@ Plan make_plan(const BatchOptions& opt, const BlockRegistry& registry) {
     }
   }
   if (!opt.shard.isEmpty()) p.shard = parse_shard(opt.shard);
+  p.sweep = parse_sweep_options(opt);
   p.scenarios = resolve_scenario_list(opt.scenarios);
   p.overrides = run_overrides(std::nullopt, opt.duration, opt.sets);
+  // Each scenario as given, then with each point's values, so that errors name the option.
+  for (const BatchScenario& s : p.scenarios) {
+    for (int point = -1; point < (p.sweep.active() ? p.sweep.point_count() : 0); ++point) {
+      QStringList o = run_overrides(QString::number(p.base_seed), opt.duration, opt.sets);
+      if (point >= 0) {
+        for (const std::string& x : p.sweep.overrides(point)) o << QString::fromStdString(x);
+      }
+      try {
+        load_scenario(s.path.toStdString(), to_std(o), registry);
+      } catch (const std::exception& e) {
+        if (point < 0) throw BatchInputError(e.what());
+        throw BatchInputError("--sweep point " + std::to_string(point) + " (" +
+                              p.sweep.describe(point) + "): " + e.what());
+      }
+    }
+  }
   p.trials_list = plan_trials(static_cast<int>(p.scenarios.size()), p.trials, p.base_seed,
-                              p.shard.value_or(Shard{}));
-  // Every trial's scenario, loaded exactly as `--headless --scenario F --seed S` would load it.
+                              p.shard.value_or(Shard{}), p.sweep.point_count());
+  // Every trial's scenario, loaded exactly as `--headless --scenario F --seed S --set ...`
+  // would load it (the point's values are the last overrides).
   try {
     for (const PlannedTrial& t : p.trials_list) {
-      const QStringList o = run_overrides(QString::number(t.seed), opt.duration, opt.sets);
+      QStringList o = run_overrides(QString::number(t.seed), opt.duration, opt.sets);
+      for (const std::string& x : p.sweep.overrides(t.point)) o << QString::fromStdString(x);
       p.loaded.push_back(
           load_scenario(p.scenarios[static_cast<size_t>(t.scenario_index)].path.toStdString(),
                         to_std(o), registry));
@@ -87,10 +132,6 @@ Plan make_plan(const BatchOptions& opt, const BlockRegistry& registry) {
     throw BatchInputError(e.what());
   }
   return p;
-}
-
-QString trial_dir(const QString& out, const QString& stem, std::uint64_t seed) {
-  return QDir(out).filePath(QStringLiteral("trials/%1/seed-%2").arg(stem).arg(seed));
 }
 
 void run_trial(const Scenario& scenario, const BlockRegistry& registry,
@@ -162,23 +203,61 @@ std::vector<ClaimSet> find_claims(const QString& option, const std::vector<std::
   return out;
 }
 
-void write_batch_tables(const QString& dir, const BatchInfo& info,
-                        std::vector<TrialResult>& results, const std::vector<ClaimSet>& claims,
-                        bool quiet) {
-  sort_results(results);
-  const std::string d = dir.toStdString();
-  std::vector<std::string> claim_entries;
-  std::string claim_lines;
+QString trial_folder(const QString& out, const Sweep& sweep, int point, const QString& stem,
+                     std::uint64_t seed) {
+  QString rel = QString::fromStdString(point_folder(sweep, point));
+  if (!rel.isEmpty()) rel += QLatin1Char('/');
+  return QDir(out).filePath(rel + QStringLiteral("trials/%1/seed-%2").arg(stem).arg(seed));
+}
+
+namespace {
+
+// The claims of `claims` on `results`: the summary.json entries, and the console lines.
+std::vector<std::string> check_claims(const std::vector<ClaimSet>& claims,
+                                      const std::vector<TrialResult>& results,
+                                      const std::string& prefix, std::string& lines) {
+  std::vector<std::string> entries;
   for (const ClaimSet& set : claims) {
     const std::vector<ClaimResult> r = evaluate_claims(set, results);
-    claim_entries.push_back(claims_json(set, r));
+    entries.push_back(claims_json(set, r));
     const auto met = std::count_if(r.begin(), r.end(), [](const ClaimResult& c) { return c.met; });
-    claim_lines += "claims     " + set.name + ": " + std::to_string(met) + " of " +
-                   std::to_string(r.size()) + " met\n" + claims_text(r);
+    lines += "claims     " + prefix + set.name + ": " + std::to_string(met) + " of " +
+             std::to_string(r.size()) + " met\n" + claims_text(r);
   }
-  write_text_file(d + "/results.csv", results_csv(results));
-  write_text_file(d + "/timing.csv", timing_csv(results));
-  write_text_file(d + "/summary.json", summary_json(info, results, claim_entries));
+  return entries;
+}
+
+}  // namespace
+
+void write_batch_tables(const QString& dir, const BatchInfo& info,
+                        std::vector<TrialResult>& results, const std::vector<ClaimSet>& claims,
+                        bool quiet, const Sweep& sweep) {
+  sort_results(results);
+  const std::string d = dir.toStdString();
+  std::string claim_lines;
+  write_text_file(d + "/results.csv", results_csv(results, sweep));
+  write_text_file(d + "/timing.csv", timing_csv(results, sweep));
+  if (!sweep.active()) {
+    const auto entries = check_claims(claims, results, "", claim_lines);
+    write_text_file(d + "/summary.json", summary_json(info, results, entries));
+  } else {
+    std::vector<std::vector<std::string>> entries;
+    for (int p = 0; p < sweep.point_count(); ++p) {
+      std::vector<TrialResult> at;
+      for (const TrialResult& r : results) {
+        if (r.point == p) at.push_back(r);
+      }
+      entries.push_back(check_claims(
+          claims, at, "point " + std::to_string(p) + " (" + sweep.describe(p) + ") ", claim_lines));
+      const std::string pd = d + "/" + point_folder(sweep, p);
+      std::error_code ec;
+      fs::create_directories(pd, ec);
+      write_text_file(pd + "/results.csv", results_csv(at));
+      write_text_file(pd + "/timing.csv", timing_csv(at));
+      write_text_file(pd + "/summary.json", summary_json(info, at, entries.back()));
+    }
+    write_text_file(d + "/summary.json", sweep_summary_json(info, sweep, results, entries));
+  }
   if (!quiet) {
     std::fputs(claim_lines.c_str(), stdout);
     std::fflush(stdout);  // before the report tool writes to the same terminal
@@ -192,6 +271,19 @@ void make_report(const QString& dir, bool quiet) {
   } else if (!quiet) {
     std::printf("report     %s\n", qPrintable(QDir(dir).filePath(QStringLiteral("report.html"))));
   }
+}
+
+size_t validate_batch(const BatchOptions& opt) {
+  host::PluginHost host;
+  BlockRegistry registry;
+  load_plugins(host, registry, opt.plugin_dirs, false);
+  BatchOptions whole = opt;
+  whole.shard.clear();
+  const Plan plan = make_plan(whole, registry);
+  std::vector<std::string> stems;
+  for (const auto& s : plan.scenarios) stems.push_back(s.stem.toStdString());
+  find_claims(opt.claims, stems);
+  return plan.trials_list.size();
 }
 
 int run_batch(const BatchOptions& opt) {
@@ -230,16 +322,18 @@ int run_batch(const BatchOptions& opt) {
       const BatchScenario& s = plan.scenarios[static_cast<size_t>(t.scenario_index)];
       TrialResult& r = trial_results[i];
       r.scenario_index = t.scenario_index;
+      r.point = t.point;
       r.scenario = s.stem.toStdString();
       r.trial = t.trial;
       r.seed = t.seed;
       run_trial(plan.loaded[i], registry, resource_dir,
-                trial_dir(out, s.stem, t.seed).toStdString(), r);
+                trial_folder(out, plan.sweep, t.point, s.stem, t.seed).toStdString(), r);
       done[i] = 1;
+      const std::string at = plan.sweep.active() ? " point " + std::to_string(t.point) : "";
       if (r.outcome == "error")
-        progress.message("trial " + r.scenario + " seed " + std::to_string(r.seed) +
+        progress.message("trial " + r.scenario + at + " seed " + std::to_string(r.seed) +
                          ": error: " + r.error);
-      progress.trial_done(s.token.toStdString(), t.seed, r.outcome, metric(r, "md_N"));
+      progress.trial_done(s.token.toStdString() + at, t.seed, r.outcome, metric(r, "md_N"));
     }
   };
   std::vector<std::thread> threads;
@@ -275,11 +369,12 @@ int run_batch(const BatchOptions& opt) {
   if (info.shard) m.shard = QString::fromStdString(*info.shard);
   m.jobs = plan.jobs;
   m.overrides = plan.overrides;
+  m.sweep = plan.sweep;
   for (size_t i = 0; i < n; ++i) {
     if (done[i]) m.trial_list.push_back(plan.trials_list[i]);
   }
   try {
-    write_batch_tables(out, info, results, claims, opt.quiet);
+    write_batch_tables(out, info, results, claims, opt.quiet, plan.sweep);
     write_manifest(QDir(out).filePath(QStringLiteral("batch.json")), m);
   } catch (const std::exception& e) {
     print_console_error(QStringLiteral("error: ") + QString::fromStdString(e.what()));

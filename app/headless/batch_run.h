@@ -24,6 +24,8 @@ struct BatchOptions {
   std::optional<QString> base_seed;  ///< --seed (default 1)
   std::optional<QString> duration;   ///< --duration
   QStringList sets;                  ///< --set overrides
+  QStringList sweeps;                ///< --sweep KEY=V1,V2,... (docs/batch.md "Sweeps")
+  bool sweep_zip = false;            ///< --sweep-zip: pair the lists instead of multiplying
   QStringList plugin_dirs;
   QString claims;  ///< --claims FILE | none; empty: every installed claims file that applies
   bool quiet = false;
@@ -33,6 +35,11 @@ struct BatchOptions {
 /// Runs a batch. Returns 0 when every trial ran (whatever its outcome), 1 when a trial had
 /// outcome "error" or the batch was interrupted (SIGINT), 2 on bad input (nothing written).
 int run_batch(const BatchOptions& options);
+
+/// Checks a batch as run_batch() does before its first trial (plugins, scenarios, overrides,
+/// sweep, claims) and returns the number of trials of the whole (unsharded) batch. Throws
+/// BatchInputError (or ClaimsError) with the message run_batch() would print.
+size_t validate_batch(const BatchOptions& options);
 
 /// Options of `--merge DIR... --out OUT`.
 struct MergeOptions {
@@ -54,10 +61,17 @@ int run_merge(const MergeOptions& options);
 std::vector<ClaimSet> find_claims(const QString& option, const std::vector<std::string>& stems);
 
 /// Writes results.csv, timing.csv and summary.json of `results` (sorted here) into `dir`, with
-/// the outcome of every claim of `claims`; prints the claims unless `quiet`.
+/// the outcome of every claim of `claims`; prints the claims unless `quiet`. With an active
+/// `sweep`, the tables of `dir` cover every point (sweep columns, summary grouped by point) and
+/// each point's folder gets its own tables as an unswept batch would write them; claims are
+/// checked per point.
 void write_batch_tables(const QString& dir, const BatchInfo& info,
                         std::vector<TrialResult>& results, const std::vector<ClaimSet>& claims,
-                        bool quiet);
+                        bool quiet, const Sweep& sweep = {});
+
+/// The folder of a trial: `out`/[points/point-<p>/]trials/<stem>/seed-<seed>.
+QString trial_folder(const QString& out, const Sweep& sweep, int point, const QString& stem,
+                     std::uint64_t seed);
 
 /// Runs teleop-report on `dir` and warns on stderr when it is missing or fails (unless quiet).
 void make_report(const QString& dir, bool quiet);

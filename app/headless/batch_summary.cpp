@@ -124,33 +124,77 @@ std::string json_quote(const std::string& s) {
   return o + "\"";
 }
 
-std::string summary_json(const BatchInfo& info, const std::vector<TrialResult>& results,
-                         const std::vector<std::string>& claims) {
+std::string scenarios_json(const std::vector<std::string>& scenarios,
+                           const std::vector<TrialResult>& results) {
   const auto columns = metric_columns(results);
-  std::string s = "{\n  \"batch\": {\"scenarios\": [";
+  std::string s = "{";
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    std::vector<const TrialResult*> rs;
+    for (const auto& r : results) {
+      if (r.scenario == scenarios[i]) rs.push_back(&r);
+    }
+    s += (i ? ",\n" : "\n") + std::string(4, ' ') + json_quote(scenarios[i]) + ": " +
+         scenario_json(rs, columns);
+  }
+  return s + "\n  }";
+}
+
+std::string claims_member_json(const std::vector<std::string>& claims) {
+  if (claims.empty()) return {};
+  std::string s = ",\n  \"claims\": [";
+  for (size_t i = 0; i < claims.size(); ++i) s += (i ? ",\n    " : "\n    ") + claims[i];
+  return s + "\n  ]";
+}
+
+std::string batch_header_json(const BatchInfo& info, const std::string& extra) {
+  std::string s = "{\"scenarios\": [";
   for (size_t i = 0; i < info.scenarios.size(); ++i) {
     s += (i ? ", " : "") + json_quote(info.scenarios[i]);
   }
-  s += "], \"trials\": " + std::to_string(info.trials) +
-       ", \"base_seed\": " + std::to_string(info.base_seed) +
-       ", \"shard\": " + (info.shard ? json_quote(*info.shard) : "null") +
-       ", \"version\": " + json_quote(info.version) + "},\n";
-  s += "  \"scenarios\": {";
-  for (size_t i = 0; i < info.scenarios.size(); ++i) {
-    std::vector<const TrialResult*> rs;
+  return s + "], \"trials\": " + std::to_string(info.trials) +
+         ", \"base_seed\": " + std::to_string(info.base_seed) +
+         ", \"shard\": " + (info.shard ? json_quote(*info.shard) : "null") +
+         ", \"version\": " + json_quote(info.version) + extra + "}";
+}
+
+std::string summary_json(const BatchInfo& info, const std::vector<TrialResult>& results,
+                         const std::vector<std::string>& claims) {
+  return "{\n  \"batch\": " + batch_header_json(info, "") +
+         ",\n  \"scenarios\": " + scenarios_json(info.scenarios, results) +
+         claims_member_json(claims) + "\n}\n";
+}
+
+std::string sweep_summary_json(const BatchInfo& info, const Sweep& sweep,
+                               const std::vector<TrialResult>& results,
+                               const std::vector<std::vector<std::string>>& claims) {
+  std::string keys;
+  for (size_t j = 0; j < sweep.keys.size(); ++j)
+    keys += (j ? ", " : "") + json_quote(sweep.keys[j]);
+  std::string s =
+      "{\n  \"batch\": " +
+      batch_header_json(info, ", \"sweep\": {\"mode\": \"" +
+                                  std::string(sweep.zip ? "zip" : "product") + "\", \"keys\": [" +
+                                  keys + "], \"points\": " + std::to_string(sweep.point_count()) +
+                                  "}") +
+      ",\n  \"points\": [";
+  for (int p = 0; p < sweep.point_count(); ++p) {
+    std::vector<TrialResult> at;
     for (const auto& r : results) {
-      if (r.scenario == info.scenarios[i]) rs.push_back(&r);
+      if (r.point == p) at.push_back(r);
     }
-    s += (i ? ",\n" : "\n") + std::string(4, ' ') + json_quote(info.scenarios[i]) + ": " +
-         scenario_json(rs, columns);
+    std::string values;
+    for (size_t j = 0; j < sweep.keys.size(); ++j) {
+      values += (j ? ", " : "") + json_quote(sweep.keys[j]) + ": " +
+                json_quote(sweep.points[static_cast<size_t>(p)][j]);
+    }
+    s += std::string(p ? ",\n" : "\n") + "  {\"point\": " + std::to_string(p) +
+         ", \"folder\": " + json_quote(point_folder(sweep, p)) + ", \"values\": {" + values +
+         "},\n  \"scenarios\": " + scenarios_json(info.scenarios, at) +
+         claims_member_json(p < static_cast<int>(claims.size()) ? claims[static_cast<size_t>(p)]
+                                                                : std::vector<std::string>{}) +
+         "}";
   }
-  s += "\n  }";
-  if (!claims.empty()) {
-    s += ",\n  \"claims\": [";
-    for (size_t i = 0; i < claims.size(); ++i) s += (i ? ",\n    " : "\n    ") + claims[i];
-    s += "\n  ]";
-  }
-  return s + "\n}\n";
+  return s + "\n  ]\n}\n";
 }
 
 }  // namespace teleop::app

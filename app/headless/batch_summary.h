@@ -36,6 +36,13 @@ const std::vector<std::string>& summary_outcomes();
 std::string summary_json(const BatchInfo& info, const std::vector<TrialResult>& results,
                          const std::vector<std::string>& claims = {});
 
+/// summary.json text of a swept batch: the "batch" header with "sweep" (mode, keys, number of
+/// points), then "points": per point its index, folder, values (key -> value text),
+/// "scenarios" as in summary_json() over the point's trials, and the point's `claims[p]`.
+std::string sweep_summary_json(const BatchInfo& info, const Sweep& sweep,
+                               const std::vector<TrialResult>& results,
+                               const std::vector<std::vector<std::string>>& claims);
+
 /// `s` as a JSON string literal (quotes and escapes).
 std::string json_quote(const std::string& s);
 

@@ -4,6 +4,7 @@
 
 #include <QCommandLineParser>
 #include <QCoreApplication>
+#include <QProcess>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include <string_view>
 
 #include "batch_run.h"
+#include "batch_slurm.h"
 #include "headless_run.h"
 #include "keystore_command.h"
 #include "run_loop.h"
@@ -72,7 +74,9 @@ int main(int argc, char** argv) {
           "                 --out DIR [--shard i/n] [--seed BASE] [--duration S] [--set k=v ...]\n"
           "  runs N trials per scenario (seed BASE+k, BASE default 1) on J threads and writes\n"
           "  DIR/results.csv, timing.csv, summary.json, batch.json, trials/<scenario>/seed-<s>/.\n"
-          "  teleop-console --merge DIR1 DIR2 ... --out OUT  combines shard folders.\n\n"
+          "  teleop-console --merge DIR1 DIR2 ... --out OUT  combines shard folders.\n"
+          "  --sweep KEY=V1,V2,... runs every trial at every point of a grid; --slurm submits\n"
+          "  the batch to a Slurm cluster as a job array and a merge job.\n\n"
           "DDS Security keystore (docs/network.md; teleop-console keystore --help):\n"
           "  teleop-console keystore create DIR | add-identity NAME --keystore DIR | check ...")
           .arg(teleop::app::default_scenario_name()));
@@ -106,6 +110,30 @@ int main(int argc, char** argv) {
                      "claims folder), or none; default: every installed claims file whose "
                      "scenarios the batch runs (docs/batch.md)."),
       QStringLiteral("FILE"));
+  const QCommandLineOption sweep(
+      QStringLiteral("sweep"),
+      QStringLiteral("Batch: run every trial with each value of scenario KEY (repeatable: the "
+                     "grid is the product of the lists; vectors as [x,y,z])."),
+      QStringLiteral("KEY=V1,V2,..."));
+  const QCommandLineOption sweep_zip(
+      QStringLiteral("sweep-zip"),
+      QStringLiteral(
+          "Batch: pair the --sweep lists (i-th value of each) instead of their product."));
+  const QCommandLineOption slurm(
+      QStringLiteral("slurm"),
+      QStringLiteral("Batch: submit to Slurm: a job array (one task per shard) and a merge job "
+                     "that writes OUT's tables and report."));
+  const QCommandLineOption slurm_opt(
+      QStringLiteral("slurm-opt"),
+      QStringLiteral("Batch --slurm: extra sbatch options, e.g. \"--partition=x --time=1:00:00\"."),
+      QStringLiteral("OPTS"));
+  const QCommandLineOption slurm_shards(
+      QStringLiteral("slurm-shards"),
+      QStringLiteral("Batch --slurm: number of shards (array tasks); default min(trials, 16)."),
+      QStringLiteral("N"));
+  const QCommandLineOption slurm_dry_run(
+      QStringLiteral("slurm-dry-run"),
+      QStringLiteral("Batch: print the Slurm job scripts; write and submit nothing."));
   const QCommandLineOption merge(
       QStringLiteral("merge"),
       QStringLiteral("Merge the batch folders given as arguments into --out."));
@@ -127,8 +155,9 @@ int main(int argc, char** argv) {
   const auto& [scenario, seed, duration, set, plugin_path, out, quiet, record] = run;
   cli.addOption(headless);
   run.add_to(cli);
-  cli.addOptions({list, params, batch, scenarios, trials, jobs, shard, claims, merge, record_rate,
-                  replay_device, export_csv});
+  cli.addOptions({list, params, batch, scenarios, trials, jobs, shard, claims, sweep, sweep_zip,
+                  slurm, slurm_opt, slurm_shards, slurm_dry_run, merge, record_rate, replay_device,
+                  export_csv});
   const teleop::host::GuiOptions gui;  // listed in --help, refused below
   gui.add_to(cli);
   if (!cli.parse(QCoreApplication::arguments())) {
@@ -159,7 +188,8 @@ int main(int argc, char** argv) {
     mo.command = command;
     return teleop::app::run_merge(mo);
   }
-  for (const auto* o : {&scenarios, &trials, &jobs, &shard, &claims}) {
+  for (const auto* o : {&scenarios, &trials, &jobs, &shard, &claims, &sweep, &sweep_zip, &slurm,
+                        &slurm_opt, &slurm_shards, &slurm_dry_run}) {
     if (!cli.isSet(batch) && cli.isSet(*o)) {
       std::fprintf(stderr, "teleop-console: error: --%s needs --batch (see --help)\n",
                    qPrintable(o->names().first()));
@@ -200,6 +230,8 @@ int main(int argc, char** argv) {
     bo.base_seed = optional_value(seed);
     bo.duration = optional_value(duration);
     bo.sets = cli.values(set);
+    bo.sweeps = cli.values(sweep);
+    bo.sweep_zip = cli.isSet(sweep_zip);
     bo.plugin_dirs = cli.values(plugin_path);
     bo.claims = cli.value(claims);
     bo.quiet = cli.isSet(quiet);
@@ -207,6 +239,20 @@ int main(int argc, char** argv) {
     if (cli.isSet(scenario)) {
       std::fprintf(stderr, "teleop-console: error: --batch takes --scenarios, not --scenario\n");
       return 2;
+    }
+    if (cli.isSet(slurm) || cli.isSet(slurm_dry_run)) {
+      teleop::app::SlurmOptions so;
+      so.shards = cli.value(slurm_shards);
+      so.dry_run = cli.isSet(slurm_dry_run);
+      for (const QString& o : cli.values(slurm_opt)) so.sbatch << QProcess::splitCommand(o);
+      return teleop::app::run_slurm_batch(bo, so);
+    }
+    for (const auto* o : {&slurm_opt, &slurm_shards}) {
+      if (cli.isSet(*o)) {
+        std::fprintf(stderr, "teleop-console: error: --%s needs --slurm (see --help)\n",
+                     qPrintable(o->names().first()));
+        return 2;
+      }
     }
     return teleop::app::run_batch(bo);
   }

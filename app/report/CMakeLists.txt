@@ -15,7 +15,7 @@ add_library(teleop_report_lib STATIC
   csv_table.cpp batch_data.cpp claims_data.cpp trial_data.cpp figure_style.cpp plot_items.cpp
   force_figure.cpp device_force_figure.cpp passivity_figure.cpp chalk_figure.cpp bars_figure.cpp
   population_figures.cpp population_report.cpp report_figures.cpp html_tables.cpp
-  html_population.cpp html_report.cpp)
+  html_population.cpp html_report.cpp sweep_data.cpp sweep_report.cpp)
 target_include_directories(teleop_report_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teleop_report_lib PUBLIC Qt6::Widgets Qt6::PrintSupport
                       QCustomPlotQt6::QCustomPlotQt6)

@@ -43,6 +43,7 @@ td.met, span.met { color: #1b6e3c; }
 td.notmet, span.notmet { color: #b00020; }
 tr.notmet td { background: #fdf0f2; }
 table.data td.unit { text-align: left; color: #555; }
+div.grid figure { display: inline-block; width: 48%; vertical-align: top; margin: 0.6em 0.5%; }
 )css";
 
 QString list_items(const std::vector<QString>& items) {
@@ -52,6 +53,8 @@ QString list_items(const std::vector<QString>& items) {
 }
 
 }  // namespace
+
+QString report_style() { return QString::fromUtf8(kStyle); }
 
 QString html_escape(const QString& text) {
   QString out;

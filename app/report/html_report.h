@@ -13,6 +13,9 @@ namespace teleop::report {
 /// `text` with & < > " ' replaced by entities.
 QString html_escape(const QString& text);
 
+/// The report's CSS (shared by the sweep report).
+QString report_style();
+
 /// The complete HTML page for `batch` and its `figures`.
 QString render_html(const Batch& batch, const ReportFigures& figures);
 

@@ -5,6 +5,7 @@
 /// QT_QPA_PLATFORM is set.
 #include <QApplication>
 #include <QDir>
+#include <QFile>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -14,6 +15,7 @@
 #include "html_report.h"
 #include "report_error.h"
 #include "report_figures.h"
+#include "sweep_report.h"
 
 namespace {
 
@@ -30,9 +32,8 @@ void quiet_qt_messages(QtMsgType type, const QMessageLogContext& context, const 
   std::fprintf(stderr, "%s\n", qFormatLogMessage(type, context, text).toLocal8Bit().constData());
 }
 
-int run(const std::string& dir) {
+int run_batch(const std::string& dir) {
   using namespace teleop::report;
-  if (!QDir(QString::fromStdString(dir)).exists()) throw ReportError(dir, 0, "no such directory");
   const Batch batch = read_batch(dir);
   for (const std::string& warning : batch.warnings) {
     std::fprintf(stderr, "teleop-report: warning: %s\n", warning.c_str());
@@ -49,6 +50,41 @@ int run(const std::string& dir) {
   std::printf("report  %s (%zu figures, %zu missing)\n", html.c_str(), figures.figures.size(),
               figures.missing.size());
   return 0;
+}
+
+// A swept batch: each point's own report (its folder is an unswept batch), then the page of
+// metrics against the swept keys.
+int run_sweep(const std::string& dir) {
+  using namespace teleop::report;
+  const SweepBatch batch = read_sweep_batch(dir);
+  std::vector<PointReport> points;
+  for (const SweepPoint& p : batch.points) {
+    PointReport r{p.index, false, {}};
+    try {
+      run_batch(dir + "/" + p.folder);
+      r.written = true;
+    } catch (const std::exception& e) {
+      r.message = QString::fromUtf8(e.what());
+      std::fprintf(stderr, "teleop-report: warning: point %d: %s\n", p.index, e.what());
+    }
+    points.push_back(r);
+  }
+  const std::vector<Figure> figures = write_sweep_figures(batch);
+  const std::string html = dir + "/report.html";
+  QFile file(QString::fromStdString(html));
+  const QByteArray bytes = render_sweep_html(batch, figures, points).toUtf8();
+  if (!file.open(QIODevice::WriteOnly | QIODevice::Truncate) || file.write(bytes) != bytes.size())
+    throw ReportError(html, 0, "cannot write");
+  std::printf("report  %s (%zu sweep figures, %zu point reports)\n", html.c_str(), figures.size(),
+              points.size());
+  return 0;
+}
+
+int run(const std::string& dir) {
+  if (!QDir(QString::fromStdString(dir)).exists()) {
+    throw teleop::report::ReportError(dir, 0, "no such directory");
+  }
+  return teleop::report::is_sweep_batch(dir) ? run_sweep(dir) : run_batch(dir);
 }
 
 }  // namespace
