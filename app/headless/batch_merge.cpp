@@ -271,7 +271,7 @@ int run_merge(const MergeOptions& opt) {
                 static_cast<long long>(inputs.size()),
                 qPrintable(QFileInfo(QDir(out).filePath("results.csv")).absoluteFilePath()));
   }
-  make_report(out, opt.quiet);
+  if (opt.report) make_report(out, opt.quiet);
   return failed ? 1 : 0;
 }
 

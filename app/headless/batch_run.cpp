@@ -389,7 +389,7 @@ int run_batch(const BatchOptions& opt) {
     print_console_error(QStringLiteral("interrupted: %1 of %2 trial(s) written, no report")
                             .arg(results.size())
                             .arg(n));
-  } else {
+  } else if (opt.report) {
     make_report(out, opt.quiet);
   }
   return failed || interrupted ? 1 : 0;

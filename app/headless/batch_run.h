@@ -29,6 +29,7 @@ struct BatchOptions {
   QStringList plugin_dirs;
   QString claims;  ///< --claims FILE | none; empty: every installed claims file that applies
   bool quiet = false;
+  bool report = true;   ///< false: --no-report (e.g. the shards of a Slurm batch)
   QStringList command;  ///< the full command line, for batch.json
 };
 
@@ -47,6 +48,7 @@ struct MergeOptions {
   QString out_dir;
   QString claims;  ///< as BatchOptions::claims
   bool quiet = false;
+  bool report = true;  ///< false: --no-report
   QStringList command;
 };
 

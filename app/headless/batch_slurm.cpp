@@ -77,7 +77,8 @@ SlurmScripts slurm_scripts(const BatchOptions& batch, const SlurmOptions& slurm,
                  "cpus=${SLURM_CPUS_PER_TASK:-${SLURM_JOB_CPUS_PER_NODE:-1}}\n"
                  "cpus=${cpus%%[(,]*}\n"
                  "rm -f %5/shards/shard-$i/batch.json  # a failed rerun leaves no stale shard\n"
-                 "exec %6 %7 \\\n  --shard \"$i/%1\" --jobs \"$cpus\" --out %5/shards/shard-$i\n")
+                 "exec %6 %7 \\\n  --shard \"$i/%1\" --jobs \"$cpus\" --no-report --out "
+                 "%5/shards/shard-$i\n")
                  .arg(n, made, shell_quote(cwd), shell_quote(here), shell_quote(out),
                       shell_quote(exe), quoted(shard_arguments(batch)));
   QStringList merge_args = {QStringLiteral("--headless"), QStringLiteral("--merge")};

@@ -134,6 +134,9 @@ int main(int argc, char** argv) {
   const QCommandLineOption slurm_dry_run(
       QStringLiteral("slurm-dry-run"),
       QStringLiteral("Batch: print the Slurm job scripts; write and submit nothing."));
+  const QCommandLineOption no_report(
+      QStringLiteral("no-report"),
+      QStringLiteral("Batch/merge: write the tables only, do not run teleop-report."));
   const QCommandLineOption merge(
       QStringLiteral("merge"),
       QStringLiteral("Merge the batch folders given as arguments into --out."));
@@ -156,8 +159,8 @@ int main(int argc, char** argv) {
   cli.addOption(headless);
   run.add_to(cli);
   cli.addOptions({list, params, batch, scenarios, trials, jobs, shard, claims, sweep, sweep_zip,
-                  slurm, slurm_opt, slurm_shards, slurm_dry_run, merge, record_rate, replay_device,
-                  export_csv});
+                  slurm, slurm_opt, slurm_shards, slurm_dry_run, no_report, merge, record_rate,
+                  replay_device, export_csv});
   const teleop::host::GuiOptions gui;  // listed in --help, refused below
   gui.add_to(cli);
   if (!cli.parse(QCoreApplication::arguments())) {
@@ -185,11 +188,12 @@ int main(int argc, char** argv) {
     mo.out_dir = cli.value(out);
     mo.claims = cli.value(claims);
     mo.quiet = cli.isSet(quiet);
+    mo.report = !cli.isSet(no_report);
     mo.command = command;
     return teleop::app::run_merge(mo);
   }
   for (const auto* o : {&scenarios, &trials, &jobs, &shard, &claims, &sweep, &sweep_zip, &slurm,
-                        &slurm_opt, &slurm_shards, &slurm_dry_run}) {
+                        &slurm_opt, &slurm_shards, &slurm_dry_run, &no_report}) {
     if (!cli.isSet(batch) && cli.isSet(*o)) {
       std::fprintf(stderr, "teleop-console: error: --%s needs --batch (see --help)\n",
                    qPrintable(o->names().first()));
@@ -235,6 +239,7 @@ int main(int argc, char** argv) {
     bo.plugin_dirs = cli.values(plugin_path);
     bo.claims = cli.value(claims);
     bo.quiet = cli.isSet(quiet);
+    bo.report = !cli.isSet(no_report);
     bo.command = command;
     if (cli.isSet(scenario)) {
       std::fprintf(stderr, "teleop-console: error: --batch takes --scenarios, not --scenario\n");

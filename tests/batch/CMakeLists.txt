@@ -1,6 +1,6 @@
 # Batch mode (issue 5, docs/batch.md): the statistics as unit tests, the command line as cmake -P
 # scripts that drive teleop-console (like tests/cli).
-add_executable(batch_tests batch_tables_test.cpp batch_claims_test.cpp)
+add_executable(batch_tests batch_tables_test.cpp batch_claims_test.cpp batch_sweep_test.cpp)
 target_link_libraries(batch_tests PRIVATE teleop_batch_tables GTest::gtest_main)
 gtest_discover_tests(batch_tests DISCOVERY_TIMEOUT 60)
 
@@ -49,3 +49,36 @@ batch_bad(claims_scenarios "--claims 'paper': the batch does not run A-measured-
 batch_bad(claims_bad_key "claims_bad_key.yaml:7:5: key 'claims\\[0\\]\\.at_lest': unknown key"
           ${b} --scenarios freehand --claims ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/claims_bad_key.yaml
           --out ${out}/bad_claims_bad_key)
+
+# Sweeps and Slurm scripts (issue 23): tests/batch/check_sweep.cmake, one MODE each.
+function(sweep_check name)
+  add_test(NAME batch.${name}
+    COMMAND ${CMAKE_COMMAND} -DEXE=${exe} -DOUT=${out}/${name} -DMODE=${name}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/check_sweep.cmake)
+endfunction()
+sweep_check(sweep_tables)
+sweep_check(sweep_point_equals_set)
+sweep_check(sweep_shards_merge)
+sweep_check(slurm_dry_run)
+if(TARGET teleop-report)
+  sweep_check(sweep_report)
+endif()
+batch_bad(sweep_no_values "--sweep 'filter.window=': empty value for key 'filter.window'"
+          ${b} --scenarios freehand --sweep filter.window= --out ${out}/bad_sweep_no_values)
+batch_bad(sweep_bad_value "--sweep point 1 \\(filter.window=0\\): --set filter.window: value 0 is outside the range"
+          ${b} --scenarios freehand --sweep filter.window=1,0 --out ${out}/bad_sweep_bad_value)
+batch_bad(sweep_seed "--sweep seed: trial k of every point runs with seed BASE \\+ k"
+          ${b} --scenarios freehand --sweep seed=1,2 --out ${out}/bad_sweep_seed)
+batch_bad(sweep_and_set "--sweep filter.window: also given as --set filter.window=2"
+          ${b} --scenarios freehand --sweep filter.window=1,3 --set filter.window=2
+          --out ${out}/bad_sweep_and_set)
+batch_bad(sweep_zip_lengths "--sweep-zip: --sweep filter.window has 3 values but --sweep remote.sensor.noise_std has 2"
+          ${b} --scenarios freehand --sweep remote.sensor.noise_std=0,0.1 --sweep filter.window=1,2,3
+          --sweep-zip --out ${out}/bad_sweep_zip_lengths)
+batch_bad(sweep_unbalanced "--sweep 'remote.sensor.bias={x: 1': unbalanced brackets"
+          ${b} --scenarios freehand "--sweep" "remote.sensor.bias={x: 1" --out ${out}/bad_sweep_unbalanced)
+batch_bad(slurm_jobs "--jobs: with --slurm every task uses the CPUs Slurm gives it"
+          ${b} --scenarios freehand --slurm --jobs 2 --out ${out}/bad_slurm_jobs)
+batch_bad(slurm_shards "--slurm-shards '5': expected an integer from 1 to the number of trials \\(2\\)"
+          ${b} --scenarios freehand --trials 2 --slurm-dry-run --slurm-shards 5
+          --out ${out}/bad_slurm_shards)
