@@ -37,10 +37,15 @@ bool run_report_tool(const QString& dir, bool quiet, QString& why) {
     why = QStringLiteral("%1: cannot start: %2").arg(tool, p.errorString());
     return false;
   }
-  if (!p.waitForFinished(120000)) {
+  // A swept batch has one report per point folder besides its own (docs/batch.md "Sweeps").
+  const auto points = QDir(dir + QStringLiteral("/points"))
+                          .entryList({QStringLiteral("point-*")}, QDir::Dirs)
+                          .size();
+  const int seconds = 120 + 60 * static_cast<int>(points);
+  if (!p.waitForFinished(seconds * 1000)) {
     p.kill();
     p.waitForFinished(5000);
-    why = QStringLiteral("%1 %2: timed out after 120 s").arg(tool, dir);
+    why = QStringLiteral("%1 %2: timed out after %3 s").arg(tool, dir).arg(seconds);
     return false;
   }
   if (p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0) {

@@ -11,7 +11,8 @@ namespace teleop::app {
 /// <exe dir>/../lib/teleop-console/teleop-report (installed).
 QStringList report_tool_candidates();
 
-/// Runs the first existing, executable candidate on `dir` (timeout 120 s); its stderr is passed
+/// Runs the first existing, executable candidate on `dir` (timeout 120 s, plus 60 s per sweep
+/// point folder); its stderr is passed
 /// through, its stdout too unless `quiet`. Returns true on exit code 0; otherwise false with
 /// `why` naming what was tried or how it failed. Results stay valid either way: the caller only
 /// warns.
