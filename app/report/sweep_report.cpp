@@ -83,6 +83,7 @@ bool write_sweep_figure(const SweepBatch& batch, size_t k, const std::string& me
   }
   const double pad = hi > lo ? 0.08 * (hi - lo) : std::max(1e-9, std::abs(hi) * 0.1 + 1e-9);
   y->setRange(lo - pad, hi + pad);
+  x->grid()->setZeroLinePen(Qt::NoPen);  // x = 0 means nothing special for a swept key
   x->setLabel(pretty(axis.key));
   y->setLabel(pretty(metric));
   plot->legend->setVisible(true);
@@ -94,8 +95,14 @@ bool write_sweep_figure(const SweepBatch& batch, size_t k, const std::string& me
 std::vector<Figure> write_sweep_figures(const SweepBatch& batch) {
   std::vector<Figure> out;
   QDir().mkpath(QString::fromStdString(batch.dir + "/figures"));
+  // The paper's figures first, then the others in results.csv order.
+  std::vector<std::string> metrics = batch.metrics;
+  const std::vector<std::string> first = {"md_N", "delta_fmax_N", "peak_force_N", "mean_force_N"};
+  std::stable_partition(metrics.begin(), metrics.end(), [&](const std::string& m) {
+    return std::find(first.begin(), first.end(), m) != first.end();
+  });
   for (size_t k = 0; k < batch.keys.size(); ++k) {
-    for (const std::string& m : batch.metrics) {
+    for (const std::string& m : metrics) {
       if (!metric_varies(batch, m)) continue;
       const QString file =
           QStringLiteral("figures/sweep-%1-%2.png").arg(file_safe(batch.keys[k]), file_safe(m));
