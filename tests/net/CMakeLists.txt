@@ -20,8 +20,9 @@ if(TARGET teleop_net)
   target_include_directories(net_security_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/net/src)
   target_link_libraries(net_security_tests PRIVATE teleop_net teleop_keystore teleop_net_types
                         GTest::gtest_main)
+  teleop_scaled_timeout(60)
   gtest_discover_tests(net_security_tests TEST_PREFIX "net." DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS net TIMEOUT 60)
+                       PROPERTIES LABELS net TIMEOUT ${scaled_timeout})
 endif()
 
 # teleop-console keystore: bad arguments and a bad keystore are exit code 2 with a clear error.
@@ -32,7 +33,8 @@ if(TARGET teleop-console)
       COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:teleop-console>;keystore;${ARGN}"
               -DEXPECT_EXIT=${exit} "-DEXPECT_REGEX=${regex}"
               -P ${PROJECT_SOURCE_DIR}/tests/cli/run_cli.cmake)
-    set_tests_properties(net.keystore_cli_${name} PROPERTIES LABELS net TIMEOUT 30)
+    set_tests_properties(net.keystore_cli_${name} PROPERTIES LABELS net)
+    teleop_test_timeout(30 net.keystore_cli_${name})
   endfunction()
   keystore_cli(no_subcommand 2 "missing the subcommand")
   keystore_cli(unknown_option 2 "unknown option '--dayz'" create ${ks_out}/x --dayz 3)
@@ -58,8 +60,8 @@ if(TARGET teleop-remote AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_two_process.sh $<TARGET_FILE_DIR:teleop-console>
                      ${PROJECT_SOURCE_DIR}/resources/scenarios/ideal-wall-demo.yaml
                      ${CMAKE_CURRENT_BINARY_DIR}/dds_${mode} ${mode})
-    set_tests_properties(net.dds_two_process_${mode} PROPERTIES LABELS net TIMEOUT 60
-                         RESOURCE_LOCK cpu_realtime)
+    set_tests_properties(net.dds_two_process_${mode} PROPERTIES LABELS net RESOURCE_LOCK cpu_realtime)
+    teleop_test_timeout(60 net.dds_two_process_${mode})
   endforeach()
   # One master per remote and DDS Security, two and three processes (docs/network.md#security).
   add_executable(net_peer_probe peer_probe.cpp)
@@ -71,8 +73,9 @@ if(TARGET teleop-remote AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
                      ${PROJECT_SOURCE_DIR}/resources/scenarios/ideal-wall-demo.yaml
                      ${CMAKE_CURRENT_BINARY_DIR}/dds_security_${mode} ${mode})
     # The wire tests need root (raw sockets on lo) and are skipped (77) without it.
-    set_tests_properties(net.dds_security_${mode} PROPERTIES LABELS net TIMEOUT 90
-                         RESOURCE_LOCK cpu_realtime SKIP_RETURN_CODE 77)
+    set_tests_properties(net.dds_security_${mode} PROPERTIES LABELS net RESOURCE_LOCK cpu_realtime
+                         SKIP_RETURN_CODE 77)
+    teleop_test_timeout(90 net.dds_security_${mode})
   endforeach()
   find_program(XVFB_RUN xvfb-run)
   if(TARGET teleop-gui AND XVFB_RUN)
@@ -81,8 +84,8 @@ if(TARGET teleop-remote AND NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dds_gui.sh $<TARGET_FILE_DIR:teleop-console>
                      ${PROJECT_SOURCE_DIR}/resources/scenarios/ideal-wall-demo.yaml
                      ${CMAKE_CURRENT_BINARY_DIR}/dds_gui)
-    set_tests_properties(net.dds_gui_master PROPERTIES LABELS "net;gui" TIMEOUT 90
-                         RESOURCE_LOCK cpu_realtime)
+    set_tests_properties(net.dds_gui_master PROPERTIES LABELS "net;gui" RESOURCE_LOCK cpu_realtime)
+    teleop_test_timeout(90 net.dds_gui_master)
   endif()
 endif()
 if(TARGET teleop-remote)
@@ -101,11 +104,13 @@ if(TARGET remote_simbody_arm)
                      -DSCENARIO=${PROJECT_SOURCE_DIR}/resources/scenarios/B-virtual-feedback.yaml
                      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/passivity_b_${mode} -DMODE=${mode}
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/check_passivity.cmake)
-    set_tests_properties(net.passivity_scenario_b_${mode} PROPERTIES LABELS "net;sim" TIMEOUT 60)
+    set_tests_properties(net.passivity_scenario_b_${mode} PROPERTIES LABELS "net;sim")
+    teleop_test_timeout(60 net.passivity_scenario_b_${mode})
   endforeach()
   # The shipped delay study: a limit cycle without passivity, at rest with po_pc.
   add_test(NAME net.delay_study_limit_cycle
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_delay_study.sh $<TARGET_FILE_DIR:teleop-console>
                    ${PROJECT_SOURCE_DIR}/resources/scenarios ${CMAKE_CURRENT_BINARY_DIR}/delay_study)
-  set_tests_properties(net.delay_study_limit_cycle PROPERTIES LABELS "net;sim" TIMEOUT 60)
+  set_tests_properties(net.delay_study_limit_cycle PROPERTIES LABELS "net;sim")
+  teleop_test_timeout(60 net.delay_study_limit_cycle)
 endif()

@@ -49,6 +49,16 @@ int main(int argc, char** argv) {
     const dds_entity_t cmd_r = mode == "replay" ? dds.reader(dds.command) : 0;
     dds_instance_handle_t own_writer = 0;  // the replay must not read its own copies back
     dds_get_instance_handle(cmd_w, &own_writer);
+    if (mode == "rogue") {
+      // Publish only once the remote's command reader is matched (discovery takes longer on a
+      // loaded machine; commands written before it are lost, and the test counts rejections).
+      for (int i = 0; i < 5000; ++i) {
+        dds_publication_matched_status_t st{};
+        dds_get_publication_matched_status(cmd_w, &st);
+        if (st.current_count > 0) break;
+        dds_sleepfor(DDS_MSECS(1));
+      }
+    }
     RealTimePacer pacer(1000);
     const std::uint64_t id = random_id();
     long long written = 0, feedback = 0, seen = 0;
