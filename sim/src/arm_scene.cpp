@@ -92,10 +92,19 @@ struct ArmScene::Impl {
     q_ref = c.q0;
     // Force::Custom takes ownership of the implementation. The element is built after the
     // topology so that the gains can use M; realizeTopology again afterwards.
-    SimTK::Force::Custom(forces, new detail::SceneForces(chain, mobods, setpoint, kp, kd, c.gravity,
-                                                         c.board, sphere, c.tool.tip_radius));
+    SimTK::Force::Custom(
+        forces, new detail::SceneForces(chain, mobods, setpoint, scratch, kp, kd, c.gravity,
+                                        c.board, sphere, c.tool.tip_radius));
     system.realizeTopology();
     SimTK::State s0 = system.getDefaultState();
+    // The per-tick path reads q and u as entries 0..5 of the state (detail::read_joints).
+    for (int i = 0; i < kJoints; ++i) {
+      const SimTK::MobilizedBody& b = mobods[static_cast<size_t>(i)];
+      if (b.getFirstQIndex(s0) != SimTK::QIndex(i) || b.getFirstUIndex(s0) != SimTK::UIndex(i))
+        throw std::logic_error("ArmScene: unexpected Simbody state layout");
+    }
+    if (s0.getNQ() != kJoints || s0.getNU() != kJoints || s0.getNZ() != 0)
+      throw std::logic_error("ArmScene: unexpected Simbody state size");
     for (int i = 0; i < kJoints; ++i) mobods[static_cast<size_t>(i)].setOneQ(s0, 0, c.q0[i]);
     system.realize(s0, SimTK::Stage::Velocity);
 
@@ -124,6 +133,7 @@ struct ArmScene::Impl {
   SimTK::GeneralForceSubsystem forces;
   std::array<SimTK::MobilizedBody, kJoints> mobods;
   detail::ServoSetpoint setpoint;
+  detail::ForceScratch scratch;  ///< q and link frames of the last force evaluation
   std::unique_ptr<SimTK::Integrator> integ;
   Iso3 X_last_tip = Iso3::Identity();
   SimTK::Vec3 com_last, tip_last;
@@ -142,6 +152,17 @@ struct ArmScene::Impl {
   bool manual_euler = false;
 
   const SimTK::State& state() const { return manual_euler ? manual : integ->getState(); }
+  /// Simulated time. The hand-stepped state's own time is left at 0: nothing in the model
+  /// depends on it, and advancing it would re-realize Stage::Time every tick.
+  double now() const {
+    return manual_euler ? static_cast<double>(tick) * cfg.dt : integ->getState().getTime();
+  }
+  /// fill() of `s`, realized to Velocity.
+  ToolKinematics fill(const SimTK::State& s, const Vec3& a_com, const Vec3& alpha,
+                      RemoteState& out) const {
+    const SimTK::MobilizedBody& last = mobods[kJoints - 1];
+    return fill(s, last.getBodyTransform(s), last.getBodyVelocity(s), a_com, alpha, out);
+  }
 
   /// setpoint.M = M(q) of `s` (realized to Position). No allocation: M_buf is 6x6 already.
   void refresh_mass_matrix(const SimTK::State& s) {
@@ -156,12 +177,10 @@ struct ArmScene::Impl {
   /// the explicit stability limit 2 m / h from a few tens of newtons on and the tip chatters at
   /// full friction. With the secant coefficient c = mu Fn / sqrt(|v_t|^2 + v_s^2) and J_t the
   /// tangential Jacobian of the contact point, (M + h c J_t' J_t) u1' = M u1 + h c J_t' J_t u0.
-  void implicit_friction(const SimTK::State& s, const Vec6& u0, Vec6& u1) {
+  /// `scratch` holds the frames of the same q (the force evaluation of this step).
+  void implicit_friction(const Vec6& u0, Vec6& u1) {
     if (cfg.board.friction <= 0.0) return;
-    Vec6 q;
-    for (int i = 0; i < kJoints; ++i) q[i] = s.getQ()[i];
-    Chain::Frames f;
-    chain.forward(q, f);
+    const Chain::Frames& f = scratch.frames;
     Jacobian J;
     chain.jacobian(f, J);
     const Vec3 centre = f.tip * Vec3(0, 0, -cfg.tool.tip_radius);
@@ -182,20 +201,23 @@ struct ArmScene::Impl {
 
   /// Pose, contact ground truth and chalk-break event of state `s`; returns the tool's motion
   /// and contact for the sensor model (the caller produces the reading).
-  ToolKinematics fill(const SimTK::State& s, const Vec3& a_com, const Vec3& alpha,
+  /// `X_GB`, `V_GB`: pose and velocity of the last link in `s` (realized to Velocity).
+  ToolKinematics fill(const SimTK::State& s, const SimTK::Transform& X_GB,
+                      const SimTK::SpatialVec& V_GB, const Vec3& a_com, const Vec3& alpha,
                       RemoteState& out) const {
-    const SimTK::MobilizedBody& last = mobods[kJoints - 1];
-    const Iso3 X_G_tip = to_eigen(last.getBodyTransform(s)) * X_last_tip;
+    const Iso3 X_G_tip = to_eigen(X_GB) * X_last_tip;
     out.ee = to_pose(X_G_tip);
     out.joint_count = kJoints;
-    for (int j = 0; j < kJoints; ++j) out.joint_positions[static_cast<size_t>(j)] = mobods[static_cast<size_t>(j)].getOneQ(s, 0);
+    Vec6 q;
+    detail::read_joints(s.getQ(), q);
+    for (int j = 0; j < kJoints; ++j) out.joint_positions[static_cast<size_t>(j)] = q[j];
     out.tip_position = X_G_tip.translation();
     const Vec3 rel = out.tip_position - cfg.board.point;
     out.tip_surface = Vec3(rel.dot(board_u), rel.dot(board_v), rel.dot(cfg.board.normal));
-    const Vec3 omega = to_eigen(last.getBodyAngularVelocity(s));
+    const Vec3 omega = to_eigen(V_GB[0]);
     const Vec3 centre = X_G_tip * Vec3(0, 0, -cfg.tool.tip_radius);
-    const SimTK::Vec3 centre_last = last.findStationAtGroundPoint(s, to_simtk(centre));
-    const Vec3 v_centre = to_eigen(last.findStationVelocityInGround(s, centre_last));
+    const SimTK::Vec3 centre_last = ~X_GB * to_simtk(centre);
+    const Vec3 v_centre = to_eigen(detail::station_velocity(X_GB, V_GB, centre_last));
     const ContactResult cr = board_contact(cfg.board, centre, cfg.tool.tip_radius, v_centre, omega);
     out.contact_force_base = cr.force;
     out.normal_force = cr.normal_force;
@@ -250,21 +272,22 @@ void ArmScene::advance() noexcept {
     // integrator needs reinitialize() after every set-point change, which roughly doubled the
     // cost of a tick (an extra realization and event bookkeeping).
     SimTK::State& s = m.manual;
-    s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);  // the set-points changed
+    // The set-points changed, so the forces must be re-evaluated. The last step's updQ() left
+    // the state below Position anyway; invalidating costs as much as a stage, so only if needed.
+    if (s.getSystemStage() >= SimTK::Stage::Dynamics)
+      s.invalidateAllCacheAtOrAbove(SimTK::Stage::Dynamics);
     m.system.realize(s, SimTK::Stage::Acceleration);
     const double h = m.cfg.dt;
-    Vec6 u0, u1;
-    for (int i = 0; i < kJoints; ++i) {
-      u0[i] = s.getU()[i];
-      u1[i] = u0[i] + h * s.getUDot()[i];
-    }
-    m.implicit_friction(s, u0, u1);
-    SimTK::Vector& u = s.updU();
-    for (int i = 0; i < kJoints; ++i) u[i] = u1[i];
-    SimTK::Vector& q = s.updQ();
-    for (int i = 0; i < kJoints; ++i) q[i] += h * u1[i];
+    Vec6 u0, udot, u1;
+    detail::read_joints(s.getU(), u0);
+    detail::read_joints(s.getUDot(), udot);
+    for (int i = 0; i < kJoints; ++i) u1[i] = u0[i] + h * udot[i];
+    m.implicit_friction(u0, u1);
+    // Y = [q u]: one updY() invalidates the cache once (updQ() and updU() would do it twice).
+    double* y = &s.updY()[0];
+    for (int i = 0; i < kJoints; ++i) y[kJoints + i] = u1[i];
+    for (int i = 0; i < kJoints; ++i) y[i] += h * u1[i];
     ++m.tick;
-    s.updTime() = static_cast<double>(m.tick) * h;
     return;
   }
   // The set-points are not state variables: invalidate the cached forces so the integrator
@@ -285,17 +308,19 @@ void ArmScene::measure(RemoteState& out) noexcept {
   const SimTK::State& s = m.state();
   m.system.realize(s, SimTK::Stage::Velocity);
   const SimTK::MobilizedBody& last = m.mobods[kJoints - 1];
+  const SimTK::Transform& X_GB = last.getBodyTransform(s);
+  const SimTK::SpatialVec& V_GB = last.getBodyVelocity(s);
   // Tool accelerations by differencing the velocities of consecutive ticks (the integrator
   // leaves the state at Velocity stage; realizing Acceleration again would cost ~10 us).
-  const Vec3 v_com = to_eigen(last.findStationVelocityInGround(s, m.com_last));
-  const Vec3 omega = to_eigen(last.getBodyAngularVelocity(s));
+  const Vec3 v_com = to_eigen(detail::station_velocity(X_GB, V_GB, m.com_last));
+  const Vec3 omega = to_eigen(V_GB[0]);
   const Vec3 a_com = (v_com - m.prev_v_com) / m.cfg.dt;
   const Vec3 alpha = (omega - m.prev_omega) / m.cfg.dt;
   m.prev_v_com = v_com;
   m.prev_omega = omega;
   out.events = m.pending_events;
-  const ToolKinematics k = m.fill(s, a_com, alpha, out);
-  out.sensor = m.sensor.read(s.getTime(), k);
+  const ToolKinematics k = m.fill(s, X_GB, V_GB, a_com, alpha, out);
+  out.sensor = m.sensor.read(m.now(), k);
 }
 
 void ArmScene::step(const RemoteCommand& cmd, RemoteState& out) noexcept {
@@ -304,13 +329,11 @@ void ArmScene::step(const RemoteCommand& cmd, RemoteState& out) noexcept {
   measure(out);
 }
 
-double ArmScene::time() const noexcept { return impl_->state().getTime(); }
+double ArmScene::time() const noexcept { return impl_->now(); }
 
 Vec6 ArmScene::joint_positions() const noexcept {
   Vec6 q;
-  for (int i = 0; i < kJoints; ++i) {
-    q[i] = impl_->mobods[static_cast<size_t>(i)].getOneQ(impl_->state(), 0);
-  }
+  detail::read_joints(impl_->state().getQ(), q);
   return q;
 }
 

@@ -33,6 +33,31 @@ struct ServoSetpoint {
   Eigen::Matrix<double, 6, 6> M = Eigen::Matrix<double, 6, 6>::Identity();  ///< M(q), refreshed
 };
 
+/// What the force element computed at its last evaluation, for the scene to reuse in the same
+/// tick instead of recomputing it (the implicit-friction step needs the same q and frames).
+struct ForceScratch {
+  Vec6 q = Vec6::Zero();
+  Chain::Frames frames;
+};
+
+/// The six generalized coordinates (or speeds) of the chain: Pin mobilizers added in chain
+/// order, so they are entries 0..5 of the state's Q (U) vector (checked by the scene). One
+/// Vector access instead of six MobilizedBody::getOneQ() lookups.
+inline void read_joints(const SimTK::Vector& v, Vec6& out) {
+  const double* p = &v[0];
+  for (int i = 0; i < kJoints; ++i) out[i] = p[i];
+}
+
+/// MobilizedBody::findStationVelocityInGround() with the body's pose and velocity fetched
+/// once by the caller (the same arithmetic as Simbody's inline version).
+inline SimTK::Vec3 station_velocity(const SimTK::Transform& X_GB, const SimTK::SpatialVec& V_GB,
+                                    const SimTK::Vec3& station_B) {
+  const SimTK::Vec3& w = V_GB[0];
+  const SimTK::Vec3& v = V_GB[1];
+  const SimTK::Vec3 r = X_GB.R() * station_B;
+  return v + w % r;
+}
+
 /// Joint servo torques and the board contact on the chalk tip, in one Force::Custom element
 /// (one calcForce per evaluation). Servo: tau = g(q) + M (wn^2 e + 2 zeta wn e'), e = q_ref - q,
 /// clamped to the URDF effort. Scaling the PD by the full joint-space inertia M (refreshed by
@@ -42,11 +67,13 @@ struct ServoSetpoint {
 class SceneForces : public SimTK::Force::Custom::Implementation {
  public:
   SceneForces(const Chain& chain, const std::array<SimTK::MobilizedBody, kJoints>& mobods,
-              const ServoSetpoint& setpoint, double kp, double kd, const Vec3& gravity,
-              const BoardParams& board, const Iso3& sphere_in_last, double sphere_radius)
+              const ServoSetpoint& setpoint, ForceScratch& scratch, double kp, double kd,
+              const Vec3& gravity, const BoardParams& board, const Iso3& sphere_in_last,
+              double sphere_radius)
       : chain_(chain),
         mobods_(mobods),
         sp_(setpoint),
+        scratch_(scratch),
         kp_(kp),
         kd_(kd),
         g_(gravity),
@@ -57,28 +84,29 @@ class SceneForces : public SimTK::Force::Custom::Implementation {
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& /*particle_forces*/,
                  SimTK::Vector& mobility_forces) const override {
-    Vec6 q, u;
-    for (int i = 0; i < kJoints; ++i) {
-      q[i] = mobods_[static_cast<size_t>(i)].getOneQ(s, 0);
-      u[i] = mobods_[static_cast<size_t>(i)].getOneU(s, 0);
-    }
-    Chain::Frames f;
+    Vec6& q = scratch_.q;
+    Vec6 u;
+    read_joints(s.getQ(), q);
+    read_joints(s.getU(), u);
+    Chain::Frames& f = scratch_.frames;
     chain_.forward(q, f);
     Vec6 tau;
     chain_.gravity_torques(f, g_, tau);
     tau.noalias() += sp_.M * (kp_ * (sp_.q_ref - q) + kd_ * (sp_.qd_ref - u));
+    double* mf = &mobility_forces[0];  // U order = chain order (see read_joints)
     for (int i = 0; i < kJoints; ++i) {
       const double limit = chain_.model().joints[static_cast<size_t>(i)].effort;
-      const double t = std::clamp(tau[i], -limit, limit);
-      mobods_[static_cast<size_t>(i)].applyOneMobilityForce(s, 0, t, mobility_forces);
+      mf[i] += std::clamp(tau[i], -limit, limit);  // = applyOneMobilityForce(s, 0, t, ...)
     }
     const SimTK::MobilizedBody& last = mobods_[kJoints - 1];
-    const SimTK::Vec3 c = last.findStationLocationInGround(s, sphere_B_);
-    const SimTK::Vec3 v = last.findStationVelocityInGround(s, sphere_B_);
-    const ContactResult cr = board_contact(board_, to_eigen(c), radius_, to_eigen(v),
-                                           to_eigen(last.getBodyAngularVelocity(s)));
+    const SimTK::Transform& X_GB = last.getBodyTransform(s);
+    const SimTK::SpatialVec& V_GB = last.getBodyVelocity(s);
+    const SimTK::Vec3 c = X_GB * sphere_B_;
+    const SimTK::Vec3 v = station_velocity(X_GB, V_GB, sphere_B_);
+    const ContactResult cr =
+        board_contact(board_, to_eigen(c), radius_, to_eigen(v), to_eigen(V_GB[0]));
     if (cr.touching) {
-      const SimTK::Vec3 p_B = last.findStationAtGroundPoint(s, to_simtk(cr.point));
+      const SimTK::Vec3 p_B = ~X_GB * to_simtk(cr.point);
       last.applyForceToBodyPoint(s, p_B, to_simtk(cr.force), body_forces);
     }
   }
@@ -88,7 +116,8 @@ class SceneForces : public SimTK::Force::Custom::Implementation {
   const Chain& chain_;
   std::array<SimTK::MobilizedBody, kJoints> mobods_;
   const ServoSetpoint& sp_;
-  double kp_, kd_;  ///< wn^2 and 2 zeta wn
+  ForceScratch& scratch_;  ///< written at every evaluation
+  double kp_, kd_;         ///< wn^2 and 2 zeta wn
   Vec3 g_;
   BoardParams board_;
   SimTK::Vec3 sphere_B_;
