@@ -36,6 +36,7 @@ void write_manifest(const QString& path, const Manifest& m) {
   o[QStringLiteral("base_seed")] = QString::number(m.base_seed);  // exact for any uint64
   o[QStringLiteral("shard")] = m.shard ? QJsonValue(*m.shard) : QJsonValue(QJsonValue::Null);
   o[QStringLiteral("jobs")] = m.jobs;
+  o[QStringLiteral("logs")] = m.logs;
   o[QStringLiteral("overrides")] = QJsonArray::fromStringList(m.overrides);
   QJsonArray trials;
   for (const auto& t : m.trial_list) {
@@ -83,6 +84,7 @@ Manifest read_manifest(const QString& path) {
   m.base_seed = o[QStringLiteral("base_seed")].toString().toULongLong();
   if (o[QStringLiteral("shard")].isString()) m.shard = o[QStringLiteral("shard")].toString();
   m.jobs = o[QStringLiteral("jobs")].toInt();
+  m.logs = o[QStringLiteral("logs")].toString(QStringLiteral("all"));  // older folders: all
   for (const auto& v : o[QStringLiteral("overrides")].toArray()) m.overrides << v.toString();
   for (const auto& v : o[QStringLiteral("trial_list")].toArray()) {
     const QJsonObject t = v.toObject();

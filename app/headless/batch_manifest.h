@@ -32,6 +32,7 @@ struct Manifest {
   std::uint64_t base_seed = 1;
   std::optional<QString> shard;  ///< "i/n"
   int jobs = 1;
+  QString logs = QStringLiteral("all");  ///< --keep-logs: "reduced" (every 10th tick) or "all"
   QStringList overrides;  ///< duration and --set overrides, in order (the seed is per trial)
   std::vector<PlannedTrial> trial_list;  ///< of this folder (scenario_index, trial, seed)
   QStringList merged_from;               ///< input folders of a merge

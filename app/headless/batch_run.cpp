@@ -45,6 +45,7 @@ std::vector<std::string> to_std(const QStringList& l) {
 struct Plan {
   std::vector<BatchScenario> scenarios;
   int trials = 1, jobs = 1;
+  bool keep_all_logs = false;  // --keep-logs all
   std::uint64_t base_seed = 1;
   std::optional<Shard> shard;
   QStringList overrides;  // duration + --set, without the seed
@@ -71,6 +72,12 @@ Plan make_plan(const BatchOptions& opt, const BlockRegistry& registry) {
     }
   }
   if (!opt.shard.isEmpty()) p.shard = parse_shard(opt.shard);
+  if (opt.keep_logs == QStringLiteral("all")) {
+    p.keep_all_logs = true;
+  } else if (!opt.keep_logs.isEmpty() && opt.keep_logs != QStringLiteral("reduced")) {
+    throw BatchInputError("--keep-logs '" + opt.keep_logs.toStdString() +
+                          "': expected reduced or all");
+  }
   p.scenarios = resolve_scenario_list(opt.scenarios);
   p.overrides = run_overrides(std::nullopt, opt.duration, opt.sets);
   p.trials_list = plan_trials(static_cast<int>(p.scenarios.size()), p.trials, p.base_seed,
@@ -94,12 +101,13 @@ QString trial_dir(const QString& out, const QString& stem, std::uint64_t seed) {
 }
 
 void run_trial(const Scenario& scenario, const BlockRegistry& registry,
-               const std::string& resource_dir, const std::string& dir, TrialResult& r) {
+               const std::string& resource_dir, const std::string& dir, LogOptions logs,
+               TrialResult& r) {
   std::error_code ec;
   fs::remove_all(dir, ec);  // no stale files from an earlier batch in the same folder
   try {
     Session session(scenario, registry, resource_dir);
-    RunWriter writer(dir, scenario);
+    RunWriter writer(dir, scenario, logs);
     r.wall_seconds = run_session(session, writer, /*async=*/false);
     ParsedMetrics m = parse_metrics_json(read_text_file(dir + "/metrics.json"));
     r.outcome = m.outcome;
@@ -220,6 +228,8 @@ int run_batch(const BatchOptions& opt) {
   std::vector<char> done(n, 0);
   std::atomic<size_t> next{0};
   Progress progress(static_cast<int>(n), Progress::auto_mode(opt.quiet));
+  LogOptions logs;
+  if (!plan.keep_all_logs) logs.decimation = kReducedLogDecimation;
   install_interrupt_handler();
   auto worker = [&] {
     for (;;) {
@@ -234,12 +244,13 @@ int run_batch(const BatchOptions& opt) {
       r.trial = t.trial;
       r.seed = t.seed;
       run_trial(plan.loaded[i], registry, resource_dir,
-                trial_dir(out, s.stem, t.seed).toStdString(), r);
+                trial_dir(out, s.stem, t.seed).toStdString(), logs, r);
       done[i] = 1;
       if (r.outcome == "error")
         progress.message("trial " + r.scenario + " seed " + std::to_string(r.seed) +
                          ": error: " + r.error);
-      progress.trial_done(s.token.toStdString(), t.seed, r.outcome, metric(r, "md_N"));
+      progress.trial_done(s.token.toStdString(), t.seed, r.outcome, metric(r, "md_N"),
+                          metric(r, "sim_seconds").value_or(0.0));
     }
   };
   std::vector<std::thread> threads;
@@ -274,6 +285,7 @@ int run_batch(const BatchOptions& opt) {
   m.base_seed = plan.base_seed;
   if (info.shard) m.shard = QString::fromStdString(*info.shard);
   m.jobs = plan.jobs;
+  m.logs = plan.keep_all_logs ? QStringLiteral("all") : QStringLiteral("reduced");
   m.overrides = plan.overrides;
   for (size_t i = 0; i < n; ++i) {
     if (done[i]) m.trial_list.push_back(plan.trials_list[i]);

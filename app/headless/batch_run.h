@@ -25,10 +25,15 @@ struct BatchOptions {
   std::optional<QString> duration;   ///< --duration
   QStringList sets;                  ///< --set overrides
   QStringList plugin_dirs;
-  QString claims;  ///< --claims FILE | none; empty: every installed claims file that applies
+  QString claims;     ///< --claims FILE | none; empty: every installed claims file that applies
+  QString keep_logs;  ///< --keep-logs reduced | all; empty: reduced (kReducedLogDecimation)
   bool quiet = false;
   QStringList command;  ///< the full command line, for batch.json
 };
+
+/// Per-trial log decimation of `--keep-logs reduced` (the default): log.csv and trace.csv keep
+/// every 10th tick (100 Hz at the 1 kHz control rate), about 1 MB per 30 s trial.
+inline constexpr int kReducedLogDecimation = 10;
 
 /// Runs a batch. Returns 0 when every trial ran (whatever its outcome), 1 when a trial had
 /// outcome "error" or the batch was interrupted (SIGINT), 2 on bad input (nothing written).

@@ -106,6 +106,11 @@ int main(int argc, char** argv) {
                      "claims folder), or none; default: every installed claims file whose "
                      "scenarios the batch runs (docs/batch.md)."),
       QStringLiteral("FILE"));
+  const QCommandLineOption keep_logs(
+      QStringLiteral("keep-logs"),
+      QStringLiteral("Batch: per-trial log.csv/trace.csv at every 10th tick (reduced, default, "
+                     "~1 MB per 30 s trial) or every tick (all)."),
+      QStringLiteral("reduced|all"));
   const QCommandLineOption merge(
       QStringLiteral("merge"),
       QStringLiteral("Merge the batch folders given as arguments into --out."));
@@ -128,7 +133,7 @@ int main(int argc, char** argv) {
   cli.addOption(headless);
   run.add_to(cli);
   cli.addOptions({list, params, batch, scenarios, trials, jobs, shard, claims, merge, record_rate,
-                  replay_device, export_csv});
+                  replay_device, export_csv, keep_logs});
   const teleop::host::GuiOptions gui;  // listed in --help, refused below
   gui.add_to(cli);
   if (!cli.parse(QCoreApplication::arguments())) {
@@ -159,7 +164,7 @@ int main(int argc, char** argv) {
     mo.command = command;
     return teleop::app::run_merge(mo);
   }
-  for (const auto* o : {&scenarios, &trials, &jobs, &shard, &claims}) {
+  for (const auto* o : {&scenarios, &trials, &jobs, &shard, &claims, &keep_logs}) {
     if (!cli.isSet(batch) && cli.isSet(*o)) {
       std::fprintf(stderr, "teleop-console: error: --%s needs --batch (see --help)\n",
                    qPrintable(o->names().first()));
@@ -202,6 +207,7 @@ int main(int argc, char** argv) {
     bo.sets = cli.values(set);
     bo.plugin_dirs = cli.values(plugin_path);
     bo.claims = cli.value(claims);
+    bo.keep_logs = cli.value(keep_logs);
     bo.quiet = cli.isSet(quiet);
     bo.command = command;
     if (cli.isSet(scenario)) {

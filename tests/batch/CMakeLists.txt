@@ -17,6 +17,7 @@ function(batch_check name)
 endfunction()
 batch_check(jobs_identical)
 batch_check(trial_equals_single_run)
+batch_check(reduced_logs)
 batch_check(shards_merge_to_whole)
 batch_check(prefix_tokens)
 batch_check(error_trial_exit_1)
@@ -38,6 +39,8 @@ batch_bad(jobs_0 "--jobs '0': expected an integer >= 1"
           ${b} --scenarios freehand --jobs 0 --out ${out}/bad_jobs_0)
 batch_bad(bad_set "--set filter.window: value 0 is outside the range"
           ${b} --scenarios freehand --set filter.window=0 --out ${out}/bad_bad_set)
+batch_bad(keep_logs "--keep-logs 'some': expected reduced or all"
+          ${b} --scenarios freehand --keep-logs some --out ${out}/bad_keep_logs)
 batch_bad(set_seed "--set seed=4: in batch mode trial k runs with seed BASE \\+ k"
           ${b} --scenarios freehand --set seed=4 --out ${out}/bad_set_seed)
 batch_bad(listed_twice "scenario 'freehand' is listed twice"

@@ -53,7 +53,7 @@ if(MODE STREQUAL "jobs_identical")
 
 elseif(MODE STREQUAL "trial_equals_single_run")
   run(0 o ${batch} --scenarios freehand,ideal-wall-demo --trials 2 --seed 5 --jobs 2
-      --out ${OUT}/batch --quiet)
+      --keep-logs all --out ${OUT}/batch --quiet)
   foreach(s freehand ideal-wall-demo)
     run(0 o --headless --quiet --scenario ${s} --seed 6 --duration 2
         --set remote.sensor.noise_std=0.1 --out ${OUT}/single_${s})
@@ -61,6 +61,32 @@ elseif(MODE STREQUAL "trial_equals_single_run")
       same(${OUT}/single_${s}/${f} ${OUT}/batch/trials/${s}/seed-6/${f})
     endforeach()
   endforeach()
+
+elseif(MODE STREQUAL "reduced_logs")
+  # Default --keep-logs reduced: log.csv and trace.csv at every 10th tick, the same results.
+  run(0 o ${batch} --scenarios ideal-wall-demo --trials 2 --jobs 1 --out ${OUT}/reduced --quiet)
+  run(0 o ${batch} --scenarios ideal-wall-demo --trials 2 --jobs 1 --keep-logs all
+      --out ${OUT}/all --quiet)
+  foreach(f results.csv summary.json trials/ideal-wall-demo/seed-2/events.jsonl
+            trials/ideal-wall-demo/seed-2/scenario.resolved.yaml)
+    same(${OUT}/reduced/${f} ${OUT}/all/${f})
+  endforeach()
+  file(STRINGS ${OUT}/reduced/trials/ideal-wall-demo/seed-2/log.csv reduced_rows)
+  file(STRINGS ${OUT}/all/trials/ideal-wall-demo/seed-2/log.csv all_rows)
+  list(LENGTH reduced_rows nr)
+  list(LENGTH all_rows na)
+  if(NOT nr EQUAL 201 OR NOT na EQUAL 2001)
+    message(FATAL_ERROR "log.csv rows: reduced ${nr}, all ${na} (expected 201 and 2001)")
+  endif()
+  list(GET reduced_rows 2 r2)
+  list(GET all_rows 11 a11)
+  if(NOT r2 STREQUAL a11)
+    message(FATAL_ERROR "reduced log row 2 is not tick 10 of the full log:\n${r2}\n${a11}")
+  endif()
+  file(READ ${OUT}/reduced/batch.json js)
+  expect_match("${js}" "\"logs\": \"reduced\"")
+  file(READ ${OUT}/all/batch.json js)
+  expect_match("${js}" "\"logs\": \"all\"")
 
 elseif(MODE STREQUAL "shards_merge_to_whole")
   run(0 o ${batch} ${two} --jobs 2 --out ${OUT}/whole --quiet)

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "builtin_registry.h"
@@ -22,13 +23,14 @@ std::string slurp(const fs::path& p) {
   return ss.str();
 }
 
-fs::path run_to(const std::string& name, const std::vector<std::string>& sets) {
+fs::path run_to(const std::string& name, const std::vector<std::string>& sets,
+                LogOptions logs = {}) {
   const BlockRegistry reg = test::builtin_registry();
   const Scenario sc = load_scenario(kDemo, sets, reg);
   const fs::path dir = fs::path(::testing::TempDir()) / name;
   fs::remove_all(dir);
   Session s(sc, reg);
-  RunWriter w(dir.string(), sc);
+  RunWriter w(dir.string(), sc, logs);
   {
     AsyncRunWriter async(w);
     TickRecord r;
@@ -79,6 +81,46 @@ TEST(RunWriter, SameSeedGivesAByteIdenticalLog) {
   EXPECT_EQ(slurp(a / "log.csv"), slurp(b / "log.csv"));
   EXPECT_EQ(slurp(a / "trace.csv"), slurp(b / "trace.csv"));
   EXPECT_EQ(slurp(a / "scenario.resolved.yaml"), slurp(b / "scenario.resolved.yaml"));
+}
+
+std::vector<std::string> lines(const fs::path& p) {
+  std::ifstream in(p);
+  std::vector<std::string> out;
+  for (std::string line; std::getline(in, line);) out.push_back(line);
+  return out;
+}
+
+// A decimated log (the batch's --keep-logs reduced) is exactly every n-th row of the full log,
+// header and first tick included, and so is the trace; metrics.json is unchanged.
+TEST(RunWriter, DecimatedLogIsEveryNthRowOfTheFullLog) {
+  const std::vector<std::string> sets = {"duration=3", "remote.sensor.noise_std=0.1", "seed=4"};
+  const fs::path full = run_to("dec_full", sets), dec = run_to("dec_10", sets, LogOptions{10});
+  const auto first_field = [](const std::string& line) { return line.substr(0, line.find(',')); };
+  const std::vector<std::string> log = lines(full / "log.csv"), log10 = lines(dec / "log.csv");
+  ASSERT_EQ(log.size(), 3001u);
+  std::vector<std::string> expected = {log.front()};  // header, then ticks 0, 10, 20, ...
+  std::set<std::string> kept_t;
+  for (size_t i = 1; i < log.size(); i += 10) {
+    expected.push_back(log[i]);
+    kept_t.insert(first_field(log[i]));
+  }
+  EXPECT_EQ(log10, expected);
+  const std::vector<std::string> trace = lines(full / "trace.csv");
+  std::vector<std::string> expected_trace = {trace.front()};
+  for (size_t i = 1; i < trace.size(); ++i)
+    if (kept_t.count(first_field(trace[i])) != 0) expected_trace.push_back(trace[i]);
+  EXPECT_GT(expected_trace.size(), 10u);
+  EXPECT_EQ(lines(dec / "trace.csv"), expected_trace);
+  const auto without_wall = [](std::string m) {
+    std::string out;
+    std::istringstream in(m);
+    for (std::string line; std::getline(in, line);)
+      if (line.find("wall_seconds") == std::string::npos &&
+          line.find("real_time_factor") == std::string::npos)
+        out += line + "\n";
+    return out;
+  };
+  EXPECT_EQ(without_wall(slurp(full / "metrics.json")), without_wall(slurp(dec / "metrics.json")));
 }
 
 TEST(RunWriter, UnwritableOutputIsAClearError) {

@@ -1,5 +1,6 @@
 #include "teleop/engine/run_writer.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -219,7 +220,7 @@ void CsvFile::close() {
   if (failed_) throw std::runtime_error(path_ + ": write failed (disk full?)");
 }
 
-RunWriter::RunWriter(const std::string& out_dir, const Scenario& scenario)
+RunWriter::RunWriter(const std::string& out_dir, const Scenario& scenario, LogOptions options)
     : dir_([&] {
         std::error_code ec;
         fs::create_directories(out_dir, ec);
@@ -228,12 +229,16 @@ RunWriter::RunWriter(const std::string& out_dir, const Scenario& scenario)
         return out_dir;
       }()),
       passivity_(passivity_on(scenario)),
+      decimation_(std::max(1, options.decimation)),
       log_((fs::path(dir_) / "log.csv").string(), join(log_columns(passivity_))),
       trace_((fs::path(dir_) / "trace.csv").string(), "t,x,y,normal_force_N") {
   write_text(fs::path(dir_) / "scenario.resolved.yaml", to_yaml(scenario));
 }
 
 void RunWriter::add(const TickRecord& r) noexcept {
+  handwriting_.add(r);
+  if (sink_ != nullptr) sink_->add(r);
+  if (ticks_++ % decimation_ != 0) return;
   log_.number(r.t);
   for (const V3* v : {&r.stylus, &r.p_h, &r.p_d, &r.p_c, &r.p_ee, &r.f_e, &r.f_ee, &r.f_h})
     for (double x : *v) log_.number(x);
@@ -245,8 +250,6 @@ void RunWriter::add(const TickRecord& r) noexcept {
     for (double x : {r.e_in, r.e_out, r.e_obs, r.e_diss, r.alpha, r.e_obs_remote}) log_.number(x);
     log_.number(r.e_diss_remote, true);
   }
-  handwriting_.add(r);
-  if (sink_ != nullptr) sink_->add(r);
   if (r.normal_force > kTraceForceThreshold) {
     trace_.number(r.t);
     trace_.number(r.tip_surface[0]);

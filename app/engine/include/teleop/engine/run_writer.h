@@ -52,11 +52,19 @@ class TickSink {
   virtual void add(const TickRecord& r) noexcept = 0;
 };
 
+/// What a RunWriter keeps of the per-tick streams (log.csv, trace.csv).
+struct LogOptions {
+  /// 1: every tick. n > 1: only ticks 0, n, 2n, ... (the control rate divided by n; a trace row
+  /// is written on those ticks when the chalk writes). The metrics, events and attached sinks
+  /// still see every tick, so metrics.json does not change.
+  int decimation = 1;
+};
+
 /// Streams TickRecords into the output directory of one run.
 class RunWriter {
  public:
   /// Creates `out_dir` (and parents) and opens the files; throws std::runtime_error.
-  RunWriter(const std::string& out_dir, const Scenario& scenario);
+  RunWriter(const std::string& out_dir, const Scenario& scenario, LogOptions options = {});
   /// Appends one tick.
   void add(const TickRecord& r) noexcept;
   /// Writes events.jsonl and metrics.json, closes the CSVs. Throws std::runtime_error.
@@ -71,6 +79,8 @@ class RunWriter {
  private:
   std::string dir_;
   bool passivity_ = false;  ///< the passivity columns are written (passivity.mode != off)
+  int decimation_ = 1;      ///< LogOptions::decimation
+  long long ticks_ = 0;     ///< ticks added so far
   CsvFile log_;
   CsvFile trace_;
   HandwritingRecorder handwriting_;
