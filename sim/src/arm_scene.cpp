@@ -67,7 +67,6 @@ struct ArmScene::Impl {
     com_last = to_simtk(Vec3(X_last_tip * c.tool.com));
     tip_last = to_simtk(Vec3(X_last_tip.translation()));
 
-    SimTK::Force::UniformGravity(forces, matter, to_simtk(c.gravity));
     SimTK::MobilizedBody parent = matter.Ground();
     for (int i = 0; i < kJoints; ++i) {
       const JointSpec& j = c.model.joints[static_cast<size_t>(i)];

@@ -58,12 +58,14 @@ inline SimTK::Vec3 station_velocity(const SimTK::Transform& X_GB, const SimTK::S
   return v + w % r;
 }
 
-/// Joint servo torques and the board contact on the chalk tip, in one Force::Custom element
-/// (one calcForce per evaluation). Servo: tau = g(q) + M (wn^2 e + 2 zeta wn e'), e = q_ref - q,
-/// clamped to the URDF effort. Scaling the PD by the full joint-space inertia M (refreshed by
-/// the scene every few ms) gives every mode the same bandwidth; a diagonal PD tuned on M_ii is
-/// unstable under explicit integration in some poses, because Simbody has no rotor inertia to
-/// decouple the joints the way a real geared arm's reflected rotor inertia does.
+/// Gravity, the joint servo torques and the board contact on the chalk tip, in one Force::Custom
+/// element (one calcForce per evaluation). Gravity is Force::UniformGravity's computation, term
+/// for term and added first, so the sums are the same bits; as part of this element it saves a
+/// force element and six mass-property lookups per evaluation. Servo: tau = g(q) + M (wn^2 e + 2
+/// zeta wn e'), e = q_ref - q, clamped to the URDF effort. Scaling the PD by the full joint-space
+/// inertia M (refreshed by the scene every few ms) gives every mode the same bandwidth; a diagonal
+/// PD tuned on M_ii is unstable under explicit integration in some poses, because Simbody has no
+/// rotor inertia to decouple the joints the way a real geared arm's reflected rotor inertia does.
 class SceneForces : public SimTK::Force::Custom::Implementation {
  public:
   SceneForces(const Chain& chain, const std::array<SimTK::MobilizedBody, kJoints>& mobods,
@@ -79,11 +81,27 @@ class SceneForces : public SimTK::Force::Custom::Implementation {
         g_(gravity),
         board_(board),
         sphere_B_(to_simtk(Vec3(sphere_in_last.translation()))),
-        radius_(sphere_radius) {}
+        radius_(sphere_radius) {
+    g_G_ = to_simtk(gravity);
+    for (int i = 0; i < kJoints; ++i) {
+      const SimTK::MassProperties& mp =
+          mobods_[static_cast<size_t>(i)].getBody().getDefaultRigidBodyMassProperties();
+      mass_[static_cast<size_t>(i)] = mp.getMass();
+      com_B_[static_cast<size_t>(i)] = mp.getMassCenter();
+    }
+  }
 
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& /*particle_forces*/,
                  SimTK::Vector& mobility_forces) const override {
+    // Force::UniformGravity::calcForce, for the six moving bodies (body i + 1 is link i).
+    for (int i = 0; i < kJoints; ++i) {
+      const size_t k = static_cast<size_t>(i);
+      const SimTK::Transform& X_GB = mobods_[k].getBodyTransform(s);
+      const SimTK::Vec3 com_B_G = X_GB.R() * com_B_[k];
+      const SimTK::Vec3 frc_G = mass_[k] * g_G_;
+      body_forces[i + 1] += SimTK::SpatialVec(com_B_G % frc_G, frc_G);
+    }
     Vec6& q = scratch_.q;
     Vec6 u;
     read_joints(s.getQ(), q);
@@ -119,6 +137,9 @@ class SceneForces : public SimTK::Force::Custom::Implementation {
   ForceScratch& scratch_;  ///< written at every evaluation
   double kp_, kd_;         ///< wn^2 and 2 zeta wn
   Vec3 g_;
+  SimTK::Vec3 g_G_;                         ///< gravity (SimTK)
+  std::array<double, kJoints> mass_{};      ///< body masses (tool merged into the last)
+  std::array<SimTK::Vec3, kJoints> com_B_;  ///< body mass centres, body frames
   BoardParams board_;
   SimTK::Vec3 sphere_B_;
   double radius_;
