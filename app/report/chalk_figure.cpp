@@ -164,7 +164,7 @@ QImage draw_blackboard(const ChalkPanel& panel, const QRectF& extent, int width,
 }
 
 bool write_chalk_figure(const ChalkPanel& panel, const QRectF& extent, const QString& path) {
-  return draw_blackboard(panel, extent, kFigureWidth, kFigureHeight).save(path, "PNG");
+  return draw_blackboard(panel, extent, kFigureWidth, kFigureHeight).save(path, "PNG", kPngQuality);
 }
 
 bool write_chalk_composite(const std::vector<const ChalkPanel*>& panels, const QString& path) {
@@ -183,7 +183,7 @@ bool write_chalk_composite(const std::vector<const ChalkPanel*>& panels, const Q
                 draw_blackboard(*panels[static_cast<size_t>(i)], extent, panel_w, panel_h));
   }
   p.end();
-  return image.save(path, "PNG");
+  return image.save(path, "PNG", kPngQuality);
 }
 
 }  // namespace teleop::report

@@ -156,7 +156,7 @@ QCustomPlot* make_plot(int width, int height) {
 
 bool save_plot(QCustomPlot* plot, const QString& path, int width, int height) {
   plot->replot(QCustomPlot::rpImmediateRefresh);
-  return plot->savePng(path, width, height, 1.0);
+  return plot->savePng(path, width, height, 1.0, kPngQuality);
 }
 
 }  // namespace teleop::report

@@ -70,6 +70,10 @@ void style_legend(QCPLegend* legend, double font_pt = 14);
 void place_legend_above(QCustomPlot* plot, bool below_title, int columns = 3);
 /// Creates an unparented QCustomPlot with a white background, sized for `width` x `height`.
 QCustomPlot* make_plot(int width = kFigureWidth, int height = kFigureHeight);
+/// Qt's PNG "quality" of every figure file: 80 selects zlib level 1 instead of the default 6.
+/// The pixels are the same, the files ~25 % larger, and the report needs ~1/3 less CPU (zlib was
+/// 40 % of it; issue 21).
+inline constexpr int kPngQuality = 80;
 /// Renders `plot` to a PNG at `path`; false if writing failed.
 bool save_plot(QCustomPlot* plot, const QString& path, int width = kFigureWidth,
                int height = kFigureHeight);
