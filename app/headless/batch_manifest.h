@@ -33,6 +33,7 @@ struct Manifest {
   std::uint64_t base_seed = 1;
   std::optional<QString> shard;  ///< "i/n"
   int jobs = 1;
+  QString logs = QStringLiteral("all");  ///< --keep-logs: "reduced" (every 10th tick) or "all"
   QStringList overrides;  ///< duration and --set overrides, in order (the seed is per trial)
   Sweep sweep;            ///< --sweep points (inactive: none)
   std::vector<PlannedTrial> trial_list;  ///< of this folder (scenario_index, trial, seed)

@@ -27,11 +27,16 @@ struct BatchOptions {
   QStringList sweeps;                ///< --sweep KEY=V1,V2,... (docs/batch.md "Sweeps")
   bool sweep_zip = false;            ///< --sweep-zip: pair the lists instead of multiplying
   QStringList plugin_dirs;
-  QString claims;  ///< --claims FILE | none; empty: every installed claims file that applies
+  QString claims;     ///< --claims FILE | none; empty: every installed claims file that applies
+  QString keep_logs;  ///< --keep-logs reduced | all; empty: reduced (kReducedLogDecimation)
   bool quiet = false;
   bool report = true;   ///< false: --no-report (e.g. the shards of a Slurm batch)
   QStringList command;  ///< the full command line, for batch.json
 };
+
+/// Per-trial log decimation of `--keep-logs reduced` (the default): log.csv and trace.csv keep
+/// every 10th tick (100 Hz at the 1 kHz control rate), about 1 MB per 30 s trial.
+inline constexpr int kReducedLogDecimation = 10;
 
 /// Runs a batch. Returns 0 when every trial ran (whatever its outcome), 1 when a trial had
 /// outcome "error" or the batch was interrupted (SIGINT), 2 on bad input (nothing written).

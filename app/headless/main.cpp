@@ -137,6 +137,11 @@ int main(int argc, char** argv) {
   const QCommandLineOption no_report(
       QStringLiteral("no-report"),
       QStringLiteral("Batch/merge: write the tables only, do not run teleop-report."));
+  const QCommandLineOption keep_logs(
+      QStringLiteral("keep-logs"),
+      QStringLiteral("Batch: per-trial log.csv/trace.csv at every 10th tick (reduced, default, "
+                     "~1 MB per 30 s trial) or every tick (all)."),
+      QStringLiteral("reduced|all"));
   const QCommandLineOption merge(
       QStringLiteral("merge"),
       QStringLiteral("Merge the batch folders given as arguments into --out."));
@@ -159,8 +164,8 @@ int main(int argc, char** argv) {
   cli.addOption(headless);
   run.add_to(cli);
   cli.addOptions({list, params, batch, scenarios, trials, jobs, shard, claims, sweep, sweep_zip,
-                  slurm, slurm_opt, slurm_shards, slurm_dry_run, no_report, merge, record_rate,
-                  replay_device, export_csv});
+                  slurm, slurm_opt, slurm_shards, slurm_dry_run, no_report, keep_logs, merge,
+                  record_rate, replay_device, export_csv});
   const teleop::host::GuiOptions gui;  // listed in --help, refused below
   gui.add_to(cli);
   if (!cli.parse(QCoreApplication::arguments())) {
@@ -193,7 +198,7 @@ int main(int argc, char** argv) {
     return teleop::app::run_merge(mo);
   }
   for (const auto* o : {&scenarios, &trials, &jobs, &shard, &claims, &sweep, &sweep_zip, &slurm,
-                        &slurm_opt, &slurm_shards, &slurm_dry_run, &no_report}) {
+                        &slurm_opt, &slurm_shards, &slurm_dry_run, &no_report, &keep_logs}) {
     if (!cli.isSet(batch) && cli.isSet(*o)) {
       std::fprintf(stderr, "teleop-console: error: --%s needs --batch (see --help)\n",
                    qPrintable(o->names().first()));
@@ -238,6 +243,7 @@ int main(int argc, char** argv) {
     bo.sweep_zip = cli.isSet(sweep_zip);
     bo.plugin_dirs = cli.values(plugin_path);
     bo.claims = cli.value(claims);
+    bo.keep_logs = cli.value(keep_logs);
     bo.quiet = cli.isSet(quiet);
     bo.report = !cli.isSet(no_report);
     bo.command = command;
