@@ -9,7 +9,8 @@ namespace teleop::report {
 char scenario_letter(const std::string& stem) {
   if (stem.empty()) return 0;
   const char c = stem[0];
-  if ((c == 'A' || c == 'B' || c == 'C') && (stem.size() == 1 || stem[1] == '-')) return c;
+  if ((c == 'A' || c == 'B' || c == 'C' || c == 'D') && (stem.size() == 1 || stem[1] == '-'))
+    return c;
   return 0;
 }
 
@@ -42,6 +43,8 @@ QColor scenario_color(const std::string& stem) {
       return QColor(0x00, 0x72, 0xB2);  // blue
     case 'C':
       return QColor(0x00, 0x9E, 0x73);  // bluish green
+    case 'D':
+      return QColor(0xCC, 0x79, 0xA7);  // reddish purple (scenario D, beyond the paper)
     default:
       break;
   }

@@ -31,8 +31,8 @@ struct PaperValues {
   int attempts = 0;         ///< attempts needed before a success
 };
 
-/// The scenario letter: 'A', 'B' or 'C' for stems starting "A-", "B-", "C-" (or equal to the
-/// letter), else 0.
+/// The scenario letter: 'A', 'B', 'C' or 'D' (issue #20, beyond the paper) for stems starting
+/// "A-", "B-", "C-", "D-" (or equal to the letter), else 0.
 char scenario_letter(const std::string& stem);
 /// The paper's values for stems A/B/C, else nullopt.
 std::optional<PaperValues> paper_values(const std::string& stem);

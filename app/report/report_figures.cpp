@@ -134,7 +134,7 @@ ReportFigures write_figures(const Batch& batch) {
                           "saturation active in the representative trial.")
                .arg(trial_label(*rep))
                .arg(f.others.size()));
-      if (scenario_letter(stem) == 'C') {
+      if (scenario_letter(stem) == 'C' || scenario_letter(stem) == 'D') {
         const QString file = QStringLiteral("device-force-%1.png").arg(name);
         save(file,
              write_device_force_figure(stem, trial_label(*rep), f.representative,
@@ -165,7 +165,7 @@ ReportFigures write_figures(const Batch& batch) {
       out.missing.push_back(label + QStringLiteral(": force figure (no readable log.csv of the "
                                                    "representative trial %1)")
                                         .arg(QString::fromStdString(rep->folder())));
-      if (scenario_letter(stem) == 'C') {
+      if (scenario_letter(stem) == 'C' || scenario_letter(stem) == 'D') {
         out.missing.push_back(label + QStringLiteral(": rendered-force figure (same reason)"));
       }
     }
@@ -197,7 +197,7 @@ ReportFigures write_figures(const Batch& batch) {
   // The stacked A/B/C force figure.
   std::vector<const ScenarioForces*> stack;
   std::vector<std::string> stacked;
-  for (const char letter : {'A', 'B', 'C'}) {
+  for (const char letter : {'A', 'B', 'C', 'D'}) {
     for (const ScenarioForces& f : forces) {
       if (scenario_letter(f.stem) == letter) {
         stack.push_back(&f);

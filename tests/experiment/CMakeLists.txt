@@ -8,3 +8,12 @@ add_test(NAME experiment.reduced_batch
   COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:teleop-console>
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reduced -P ${CMAKE_CURRENT_SOURCE_DIR}/check_reduced.cmake)
 set_tests_properties(experiment.reduced_batch PROPERTIES TIMEOUT 240 LABELS sim)
+
+# Scenario D (issue #20): its bar over the operators is resources/claims/scenario-D.yaml (checked
+# by any batch with C, D and freehand); this test checks its robustness to the board.
+add_test(NAME experiment.robustness_D
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:teleop-console>
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/robustness-D
+          -DCLAIMS=${CMAKE_CURRENT_SOURCE_DIR}/robustness-D.yaml
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_robustness.cmake)
+set_tests_properties(experiment.robustness_D PROPERTIES LABELS sim)

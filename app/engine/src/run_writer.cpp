@@ -139,6 +139,19 @@ static bool passivity_on(const Scenario& s) {
   return s.passivity.contains("mode") && s.passivity.text("mode") != "off";
 }
 
+// A feedback with an energy tank (scenario D's bounded_wall) has a `tank.enabled` parameter;
+// while it is on, the tank level is logged per tick as the last column, tank_J.
+static bool tank_on(const Scenario& s) {
+  const ParamValues& v = s.feedback.values;
+  return v.contains("tank.enabled") && v.get("tank.enabled").type == ParamType::kBool &&
+         v.flag("tank.enabled");
+}
+
+static std::string log_header(const Scenario& s) {
+  std::string h = join(log_columns(passivity_on(s)));
+  return tank_on(s) ? h + ",tank_J" : h;
+}
+
 CsvFile::CsvFile(const std::string& path, const std::string& header)
     : path_(path), buf_(kBufferBytes + 256) {
   f_ = std::fopen(path.c_str(), "wb");
@@ -228,7 +241,8 @@ RunWriter::RunWriter(const std::string& out_dir, const Scenario& scenario)
         return out_dir;
       }()),
       passivity_(passivity_on(scenario)),
-      log_((fs::path(dir_) / "log.csv").string(), join(log_columns(passivity_))),
+      tank_(tank_on(scenario)),
+      log_((fs::path(dir_) / "log.csv").string(), log_header(scenario)),
       trace_((fs::path(dir_) / "trace.csv").string(), "t,x,y,normal_force_N") {
   write_text(fs::path(dir_) / "scenario.resolved.yaml", to_yaml(scenario));
 }
@@ -240,11 +254,12 @@ void RunWriter::add(const TickRecord& r) noexcept {
   for (auto s : r.sat) log_.integer(s);
   log_.integer(r.contact_state);
   log_.integer(r.engaged);
-  log_.integer(r.events, !passivity_);
+  log_.integer(r.events, !passivity_ && !tank_);
   if (passivity_) {
     for (double x : {r.e_in, r.e_out, r.e_obs, r.e_diss, r.alpha, r.e_obs_remote}) log_.number(x);
-    log_.number(r.e_diss_remote, true);
+    log_.number(r.e_diss_remote, !tank_);
   }
+  if (tank_) log_.number(r.tank_J, true);
   handwriting_.add(r);
   if (sink_ != nullptr) sink_->add(r);
   if (r.normal_force > kTraceForceThreshold) {
@@ -293,6 +308,10 @@ std::string metrics_json(const Session& session, double wall_seconds,
     field("passivity_E_out_J", num(session.passivity_state().e_out));
     field("passivity_min_E_obs_remote_J", num(ps.min_e_obs_remote));
     field("passivity_E_diss_remote_J", num(ps.e_diss_remote));
+  }
+  if (std::isfinite(session.tank_energy())) {  // the feedback's energy tank (scenario D)
+    field("tank_min_J", num(session.tank_min_energy()));
+    field("tank_final_J", num(session.tank_energy()));
   }
   if (hw != nullptr && hw->available) {
     field("hw_intended_strokes", std::to_string(hw->intended_strokes));

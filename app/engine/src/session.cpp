@@ -324,7 +324,13 @@ void Session::tick(TickRecord& out) noexcept {
     fin.error_rate_ee = ctrl_out_.error_rate_ee;
     fin.R_rb_to_hb = mapping_p_.R_hb_to_rb.transpose();
     fin.device_force_limit = device_->force_limit();
+    fin.p_d = ctrl_out_.p_d;
+    fin.saturated = ctrl_out_.saturated;
     feedback_->step(fin, fout);
+    if (std::isfinite(fout.energy_tank_J)) {  // a feedback with an energy tank (scenario D)
+      tank_J_ = fout.energy_tank_J;
+      tank_min_J_ = std::isfinite(tank_min_J_) ? std::min(tank_min_J_, tank_J_) : tank_J_;
+    }
   }
   // Passivity sits between the feedback and the safety caps: the controller's damper is part of
   // the force the caps bound, and the observer books the force actually rendered.
@@ -360,6 +366,7 @@ void Session::tick(TickRecord& out) noexcept {
   out.q_ee = q4(remote_state_.ee.q);
   out.q_c = q4(ctrl_out_.q_c);
   out.m_ee = v3(remote_state_.sensor.torque);
+  out.tank_J = std::isfinite(tank_J_) ? tank_J_ : 0.0;
   metrics_.add(out, activations);
   ++next_tick_;
 }

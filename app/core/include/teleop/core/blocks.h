@@ -5,6 +5,7 @@
 /// allocate, lock, log or throw; configuration (which may) happens in the factories.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -123,12 +124,17 @@ struct FeedbackInputs {
   Vec3 error_rate_ee = Vec3::Zero();   ///< admittance error rate, R_e
   Mat3 R_rb_to_hb = Mat3::Identity();  ///< R_Rb^Hb (transpose of the mapping rotation)
   double device_force_limit = 1e9;     ///< the device's own peak force (N)
+  Vec3 p_d = Vec3::Zero();             ///< reference after saturation / bound, R_b
+  AxisFlags saturated{};               ///< the controller's per-axis saturation flags (R_b)
 };
 
 /// Output of a force-feedback strategy.
 struct FeedbackOutputs {
   Vec3 force_device = Vec3::Zero();  ///< force to render on the stylus, device frame H_b
   bool clamped = false;              ///< true when the force limit scaled the output down
+  /// Energy left in the strategy's energy tank (J), NaN for a strategy without one. Logged as
+  /// `tank_J` (docs/experiment.md, "Scenario D").
+  double energy_tank_J = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// Writes `f` into `out.force_device` scaled down (direction kept) to the smaller of the two

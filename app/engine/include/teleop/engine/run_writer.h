@@ -71,6 +71,7 @@ class RunWriter {
  private:
   std::string dir_;
   bool passivity_ = false;  ///< the passivity columns are written (passivity.mode != off)
+  bool tank_ = false;       ///< the tank_J column is written (feedback tank.enabled: true)
   CsvFile log_;
   CsvFile trace_;
   HandwritingRecorder handwriting_;

@@ -5,6 +5,7 @@
 /// allocate; construction instantiates the blocks (and may throw ScenarioError).
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -118,6 +119,10 @@ class Session {
   const Passivity::State& passivity_state() const noexcept { return pass_s_; }
   /// Lowest observer energies and total dissipation so far.
   const PassivitySummary& passivity_summary() const noexcept { return pass_sum_; }
+  /// The feedback's energy tank (FeedbackOutputs::energy_tank_J): the last and the lowest
+  /// level so far (J); NaN when the feedback has no tank.
+  double tank_energy() const noexcept { return tank_J_; }
+  double tank_min_energy() const noexcept { return tank_min_J_; }
 
  private:
   void record_event(std::uint32_t kind, double value, std::uint8_t detail = 0,
@@ -187,6 +192,8 @@ class Session {
   Vec3 last_rendered_ = Vec3::Zero();  ///< force written to the device last tick
   double remote_e_obs_ = 0.0, remote_e_diss_ = 0.0;
   PassivitySummary pass_sum_;
+  double tank_J_ = std::numeric_limits<double>::quiet_NaN();
+  double tank_min_J_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace teleop

@@ -42,6 +42,7 @@ struct TickRecord {
   double alpha = 0.0;   ///< master passivity controller: damping this tick (N s/m)
   double e_obs_remote = 0.0;   ///< tdpa remote observer, newest received (J, remote units)
   double e_diss_remote = 0.0;  ///< tdpa remote controller: cumulative withheld energy (J)
+  double tank_J = 0.0;  ///< the feedback's energy tank (J), 0 without one (scenario D)
 };
 
 /// Session-level bits of TickRecord::events (above the RemoteEvent bits).

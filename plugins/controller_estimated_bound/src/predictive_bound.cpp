@@ -1,0 +1,171 @@
+#include "teleop/estimated_bound/predictive_bound.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace teleop::estimated_bound {
+
+namespace {
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kBisections = 10;
+
+void require(bool ok, const char* key, const char* what) {
+  if (!ok) throw ConfigError(std::string("estimated_bound: parameter '") + key + "' " + what);
+}
+}  // namespace
+
+ParamTable PredictiveBound::param_table() {
+  return {
+      scalar_param("bound.force", "N", 12.0, 0.1, 1e4,
+                   "Bound on the contact force along the tool axis, transitions included."),
+      scalar_param("bound.margin", "N", 1.0, 0.0, 1e3,
+                   "The predicted peak must stay this far below bound.force."),
+      scalar_param("bound.horizon", "s", 0.25, 0.01, 2.0,
+                   "Prediction horizon of the held-reference test."),
+      scalar_param("bound.approach_speed", "m/s", 0.02, 1e-4, 10.0,
+                   "Reference speed into the surface at the estimated surface."),
+      scalar_param("bound.approach_time", "s", 0.05, 1e-3, 10.0,
+                   "Away from it the reference may go faster by distance / approach_time."),
+      scalar_param("bound.unknown_speed", "m/s", 0.05, 1e-4, 10.0,
+                   "Reference speed along the tool axis before the first contact."),
+      scalar_param("bound.retract_speed", "m/s", 0.1, 1e-4, 10.0,
+                   "Fastest back-off of the reference when holding it became unsafe."),
+      scalar_param("bound.fallback_margin", "m", 1e-3, 0.0, 0.1,
+                   "While the estimate is not confident, the surface is assumed this much closer "
+                   "(and as stiff as estimator.stiffness_max)."),
+      scalar_param("bound.confidence", "", 0.5, 0.0, 1.0,
+                   "Estimator confidence from which the estimate replaces the fallback."),
+      scalar_param("bound.contact_damping", "N s/m", 300.0, 0.0, 1e6,
+                   "Admittance damping along the tool axis near and in contact (variable "
+                   "admittance; zeta ~0.7 with M_d 2 kg, K_P 2500 N/m on a 2e4 N/m board)."),
+      scalar_param("bound.damping_distance", "m", 2e-3, 0.0, 1.0,
+                   "The contact damping applies within this distance of the estimated surface."),
+      scalar_param("bound.servo_bandwidth", "Hz", 0.0, 0.0, 1e3,
+                   "Bandwidth of the arm's position servo in the prediction (0: ideal)."),
+  };
+}
+
+PredictiveBound::Params PredictiveBound::params_from(const ParamValues& v) {
+  Params p;
+  p.force = v.scalar("bound.force");
+  p.margin = v.scalar("bound.margin");
+  p.horizon_s = v.scalar("bound.horizon");
+  p.approach_speed = v.scalar("bound.approach_speed");
+  p.approach_time = v.scalar("bound.approach_time");
+  p.unknown_speed = v.scalar("bound.unknown_speed");
+  p.retract_speed = v.scalar("bound.retract_speed");
+  p.fallback_margin = v.scalar("bound.fallback_margin");
+  p.confidence = v.scalar("bound.confidence");
+  p.servo_bandwidth_hz = v.scalar("bound.servo_bandwidth");
+  return p;
+}
+
+PredictiveBound::PredictiveBound(const Params& p) : params_(p) {
+  require(p.dt > 0.0 && std::isfinite(p.dt), "rate_hz", "must give a positive period");
+  require(p.force > 0.0, "bound.force", "must be positive");
+  require(p.margin >= 0.0 && p.margin < p.force, "bound.margin", "must be in [0, bound.force)");
+  require(p.horizon_s >= p.dt, "bound.horizon", "must be at least one tick");
+  require(p.mass > 0.0, "mass", "must be positive along the tool axis");
+  require(p.stiffness > 0.0, "stiffness",
+          "must be positive along the tool axis (the bound needs K_eq > 0)");
+  require(p.damping >= 0.0, "damping", "must be >= 0");
+  require(p.fallback_stiffness > 0.0, "estimator.stiffness_max", "must be positive");
+  const double ws = 2.0 * kPi * p.servo_bandwidth_hz;
+  require(ws * p.dt < 1.0, "bound.servo_bandwidth", "is too high for the control rate");
+  horizon_ticks_ = static_cast<int>(std::lround(p.horizon_s / p.dt));
+}
+
+void PredictiveBound::reset(double s_d) noexcept { s_d_prev_ = s_d; }
+
+void PredictiveBound::advance_servo(double s_c, State& st) const noexcept {
+  if (params_.servo_bandwidth_hz <= 0.0) {
+    st.x_rate = (s_c - st.x) / params_.dt;
+    st.x = s_c;
+    return;
+  }
+  const double ws = 2.0 * kPi * params_.servo_bandwidth_hz;
+  st.x_rate += params_.dt * (ws * ws * (s_c - st.x) - 2.0 * ws * st.x_rate);
+  st.x += params_.dt * st.x_rate;
+}
+
+double PredictiveBound::predict_peak(double s_d, const State& start, double k, double s0,
+                                     double stop_above) const noexcept {
+  State st = start;
+  const Params& p = params_;
+  double peak = 0.0;
+  for (int i = 0; i <= horizon_ticks_; ++i) {
+    const double f = k * std::max(0.0, st.x - s0);
+    peak = std::max(peak, f);
+    if (peak > stop_above) break;
+    // Admittance (semi-implicit Euler), then the servo towards s_c = s_d - e.
+    st.e_rate += p.dt * (f - p.damping * st.e_rate - p.stiffness * st.e) / p.mass;
+    st.e += p.dt * st.e_rate;
+    advance_servo(s_d - st.e, st);
+  }
+  return peak;
+}
+
+void PredictiveBound::step(double s_h, const Surface& surface, const State& state,
+                           Outputs& out) noexcept {
+  const Params& p = params_;
+  out.force_limited = false;
+  out.fallback = !surface.known || surface.confidence < p.confidence;
+  if (!std::isfinite(s_h)) s_h = s_d_prev_;
+  const double k = out.fallback ? p.fallback_stiffness : surface.stiffness;
+  const bool contact = state.force > kContactForce && std::isfinite(state.force);
+  const double anchored = state.x - state.force / k;  // the rest the measured force implies
+  double s0 = surface.rest - (out.fallback ? p.fallback_margin : 2.0 * surface.rest_std);
+  if (contact && out.fallback) s0 = anchored;
+  // Anticipation: the reference's speed into the surface shrinks with the distance to it.
+  const double speed = surface.known
+                           ? p.approach_speed + std::max(0.0, s0 - state.x) / p.approach_time
+                           : p.unknown_speed;
+  const double cand = std::min(s_h, s_d_prev_ + speed * p.dt);
+  if (!surface.known) {
+    out.s_d = cand;
+    out.predicted_peak = 0.0;
+    s_d_prev_ = out.s_d;
+    return;
+  }
+  // Advancing must keep the prediction below force - margin; holding is kept while it stays
+  // below force - margin / 2 (the hysteresis absorbs model mismatch at the limit).
+  const double f_lim = p.force - p.margin;
+  const double f_hold = p.force - 0.5 * p.margin;
+  auto peak_of = [&](double s, double stop) { return predict_peak(s, state, k, s0, stop); };
+  double chosen = cand;
+  if (peak_of(cand, f_lim) > f_lim) {
+    out.force_limited = true;
+    const double hold = std::min(s_d_prev_, cand);
+    if (peak_of(hold, f_hold) <= f_hold) {
+      double lo = hold, hi = cand;
+      if (peak_of(lo, f_lim) > f_lim) hi = lo;  // between f_lim and f_hold: hold
+      for (int i = 0; i < kBisections && hi > lo; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        (peak_of(mid, f_lim) <= f_lim ? lo : hi) = mid;
+      }
+      chosen = lo;
+    } else {
+      // Holding became unsafe (a new estimate, a mismatch, a surface coming closer): back off in
+      // growing steps, up to retract_speed. A large step can lose contact and make the
+      // admittance spring back into the surface, so take the smallest step that is safe, else
+      // the least bad one (the largest among equals: the current force weighs on all alike).
+      const double max_step = p.retract_speed * p.dt;
+      double best = hold, best_peak = peak_of(hold, 1e30);
+      for (double step = max_step / 64.0; step <= max_step * (1.0 + 1e-9); step *= 2.0) {
+        const double pk = peak_of(hold - step, 1e30);
+        if (pk <= best_peak + 1e-9) {
+          best = hold - step;
+          best_peak = pk;
+        }
+        if (pk <= f_hold) break;
+      }
+      chosen = best;
+    }
+  }
+  out.s_d = chosen;
+  out.predicted_peak = predict_peak(chosen, state, k, s0, 1e30);
+  s_d_prev_ = chosen;
+}
+
+}  // namespace teleop::estimated_bound

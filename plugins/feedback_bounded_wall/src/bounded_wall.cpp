@@ -1,0 +1,100 @@
+#include "teleop/bounded_wall/bounded_wall.h"
+
+#include <cmath>
+
+namespace teleop::bounded_wall {
+
+BlockInfo block_info() {
+  BlockInfo info;
+  info.id = "bounded_wall";
+  info.kind = BlockKind::kFeedback;
+  info.version = "1.0.0";
+  info.description =
+      "Virtualized feedback with a virtual wall at the force bound, passive through an energy "
+      "tank (scenario D).";
+  info.params = {
+      vec3_param("stiffness", "N/m", Vec3::Constant(25.0), 0.0, 1e5,
+                 "Haptic stiffness K_h per device axis, on p_h - p_c (p_d - p_c at the bound)."),
+      vec3_param("damping", "N s/m", Vec3::Constant(2.0), 0.0, 1e3,
+                 "Haptic damping D_h per device axis, on the admittance error rate."),
+      scalar_param("wall.stiffness", "N/m", 1000.0, 0.0, 1e5,
+                   "Stiffness K_w of the virtual wall on p_h - p_d while the bound holds."),
+      scalar_param("wall.damping", "N s/m", 5.0, 0.0, 1e3,
+                   "Damping of the wall along its normal (stylus side)."),
+      scalar_param("device_force_limit", "N", 3.3, 0.0, 100.0,
+                   "Peak rendered force; the output magnitude is scaled down to it."),
+      bool_param("tank.enabled", true,
+                 "Energy tank on the haptic port (logged as tank_J when set in the scenario)."),
+      scalar_param("tank.initial", "J", 0.05, 0.0, 100.0, "Energy in the tank at engagement."),
+      scalar_param("tank.capacity", "J", 0.5, 0.0, 1000.0, "Largest energy the tank holds."),
+  };
+  return info;
+}
+
+std::unique_ptr<Feedback> make_feedback(const ParamValues& values, const BlockContext& ctx) {
+  const ParamValues v = resolve_params("bounded_wall", block_info().params, values);
+  if (ctx.rate_hz <= 0) throw ConfigError("bounded_wall: rate_hz must be positive");
+  BoundedWallFeedback::Params p;
+  p.stiffness = v.vec3("stiffness");
+  p.damping = v.vec3("damping");
+  p.wall_stiffness = v.scalar("wall.stiffness");
+  p.wall_damping = v.scalar("wall.damping");
+  p.device_force_limit = v.scalar("device_force_limit");
+  p.tank = v.flag("tank.enabled");
+  p.tank_params.initial = v.scalar("tank.initial");
+  p.tank_params.capacity = v.scalar("tank.capacity");
+  p.dt = 1.0 / static_cast<double>(ctx.rate_hz);
+  return std::make_unique<BoundedWallFeedback>(p);
+}
+
+BoundedWallFeedback::BoundedWallFeedback(const Params& p) : params_(p), tank_(p.tank_params) {
+  if (!(p.stiffness.minCoeff() >= 0.0) || !all_finite(p.stiffness)) {
+    throw ConfigError("bounded_wall: parameter 'stiffness' must be >= 0");
+  }
+  if (!(p.damping.minCoeff() >= 0.0) || !all_finite(p.damping)) {
+    throw ConfigError("bounded_wall: parameter 'damping' must be >= 0");
+  }
+  if (!(p.wall_stiffness >= 0.0) || !std::isfinite(p.wall_stiffness)) {
+    throw ConfigError("bounded_wall: parameter 'wall.stiffness' must be >= 0");
+  }
+  if (!(p.wall_damping >= 0.0) || !std::isfinite(p.wall_damping)) {
+    throw ConfigError("bounded_wall: parameter 'wall.damping' must be >= 0");
+  }
+  if (!(p.device_force_limit >= 0.0)) {
+    throw ConfigError("bounded_wall: parameter 'device_force_limit' must be >= 0");
+  }
+  if (!(p.dt > 0.0)) throw ConfigError("bounded_wall: the sample period must be positive");
+}
+
+void BoundedWallFeedback::reset() noexcept {
+  tank_.reset();
+  have_last_ = false;
+}
+
+void BoundedWallFeedback::step(const FeedbackInputs& in, FeedbackOutputs& out) noexcept {
+  const Mat3& R = in.R_rb_to_hb;
+  const Vec3 p_h = all_finite(in.p_h) ? in.p_h : last_p_h_;
+  const Vec3 velocity = have_last_ ? Vec3(R * (p_h - last_p_h_) / params_.dt) : Vec3::Zero();
+  last_p_h_ = p_h;
+  have_last_ = true;
+
+  const bool held = in.saturated[0] || in.saturated[1] || in.saturated[2];
+  const Vec3 err_rate = R * (in.q_e.normalized().toRotationMatrix() * in.error_rate_ee);
+  Vec3 f = -params_.damping.cwiseProduct(err_rate);
+  if (held) {
+    const Vec3 excess = R * (p_h - in.p_d);  // how far the operator is beyond the wall
+    const double depth = excess.norm();
+    const Vec3 normal = depth > 1e-9 ? Vec3(excess / depth) : Vec3::Zero();
+    f -= params_.stiffness.cwiseProduct(R * (in.p_d - in.p_c));
+    f -= params_.wall_stiffness * excess + params_.wall_damping * normal.dot(velocity) * normal;
+  } else {
+    f -= params_.stiffness.cwiseProduct(R * (p_h - in.p_c));
+  }
+  clamp_feedback(f, params_.device_force_limit, in.device_force_limit, out);
+  if (params_.tank) {
+    if (tank_.pass(out.force_device, velocity, params_.dt)) out.clamped = true;
+    out.energy_tank_J = tank_.level();
+  }
+}
+
+}  // namespace teleop::bounded_wall
