@@ -64,6 +64,7 @@ void EstimatedBoundController::reset(const Pose& current) noexcept {
   filter_.reset();
   z_e_ = z_rate_ = 0.0;
   estimator_.reset();
+  contact_ticks_ = 0;
   p_c_ = current.p;
   last_p_h_ = current.p;
   last_q_h_ = current.q;
@@ -73,6 +74,7 @@ void EstimatedBoundController::reset(const Pose& current) noexcept {
   axis_ = {};
   axis_.x = axis.dot(current.p);
   bound_.reset(axis_.x);
+  last_s_d_ = axis_.x;
   holding_ = false;
   diag_ = {};
 }
@@ -95,17 +97,29 @@ void EstimatedBoundController::step(const ControllerInputs& in, ControllerOutput
   const double u = R.col(0).dot(p_c_);
   const double w = R.col(1).dot(p_c_);
   const double pressing = -a.dot(force_base);
-  estimator_.update({axis_.x, u, w, pressing});
-  constexpr double kForceFilter = 0.01;  // s: the fallback's anchor ignores sensor noise
-  const double alpha = std::min(1.0, bound_.params().dt / kForceFilter);
-  axis_.force += alpha * (pressing - axis_.force);
+  // A contact must last kContactTicks before it teaches the estimator: an engagement jerk or an
+  // inertial spike of the arm is no surface.
+  contact_ticks_ = pressing > estimator_.params().contact_force ? contact_ticks_ + 1 : 0;
+  if (contact_ticks_ >= kContactTicks) estimator_.update({axis_.x, u, w, pressing});
+  if (pressing < 0.5 * estimator_.params().contact_force) {  // free space where it predicts contact
+    const SurfaceEstimator::Estimate free = estimator_.at(u, w);
+    if (free.has_surface && axis_.x > free.rest + kContradiction) estimator_.contradict(axis_.x, u, w);
+  }
+  // The governor's measured force: fast attack, slow release (10 ms), so its anchor ignores
+  // sensor noise but never lags a rising force.
+  constexpr double kForceRelease = 0.01;
+  const double alpha = std::min(1.0, bound_.params().dt / kForceRelease);
+  axis_.force = pressing > axis_.force ? pressing : axis_.force + alpha * (pressing - axis_.force);
   const SurfaceEstimator::Estimate est = estimator_.at(u, w);
 
-  const double s_h = a.dot(last_p_h_);
+  // While the first contact is being confirmed (kContactTicks), the reference does not advance.
+  const bool pending = !est.has_surface && contact_ticks_ > 0;
+  const double s_h = pending ? std::min(a.dot(last_p_h_), last_s_d_) : a.dot(last_p_h_);
   PredictiveBound::Outputs gov;
   bound_.step(s_h, {est.has_surface, est.stiffness, est.rest, est.rest_std, est.confidence}, axis_,
               gov);
-  const Vec3 p_d = last_p_h_ + (gov.s_d - s_h) * a;
+  const Vec3 p_d = last_p_h_ + (gov.s_d - a.dot(last_p_h_)) * a;
+  last_s_d_ = gov.s_d;
 
   AdmittanceFilter::Outputs adm;
   filter_.step({-force_ee}, adm);  // exerted force = - measured reaction
@@ -127,7 +141,7 @@ void EstimatedBoundController::step(const ControllerInputs& in, ControllerOutput
   // The bound holds the reference from the tick the force limit acts until the operator is
   // back on the free side of it (as the paper's saturation latches).
   const bool was_holding = holding_;
-  holding_ = gov.force_limited || (holding_ && s_h > gov.s_d + 1e-6);
+  holding_ = gov.force_limited || (holding_ && a.dot(last_p_h_) > gov.s_d + 1e-6);
   int axis_index = 0;
   a.cwiseAbs().maxCoeff(&axis_index);
   out.saturated = {false, false, false};
@@ -141,7 +155,7 @@ void EstimatedBoundController::step(const ControllerInputs& in, ControllerOutput
   out.error_rate_ee = adm.error_rate;
   out.force_ee = force_ee;
   out.force_base = force_base;
-  diag_ = {est, gov, s_h};
+  diag_ = {est, gov, a.dot(last_p_h_)};
 }
 
 }  // namespace teleop::estimated_bound

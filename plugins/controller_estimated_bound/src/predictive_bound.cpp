@@ -145,6 +145,8 @@ void PredictiveBound::step(double s_h, const Surface& surface, const State& stat
         (peak_of(mid, f_lim) <= f_lim ? lo : hi) = mid;
       }
       chosen = lo;
+    } else if (!contact) {
+      chosen = hold;  // no force to back off from: the estimate, not the hold, is wrong
     } else {
       // Holding became unsafe (a new estimate, a mismatch, a surface coming closer): back off in
       // growing steps, up to retract_speed. A large step can lose contact and make the

@@ -113,6 +113,16 @@ void SurfaceEstimator::update(const Sample& x) noexcept {
   solve();
 }
 
+void SurfaceEstimator::contradict(double s, double u, double w) noexcept {
+  if (!has_surface_ || !std::isfinite(s) || !std::isfinite(u) || !std::isfinite(w)) return;
+  Vec4 phi;
+  phi << (s - s_ref_) / kUnit, -(u - u_ref_) / kUnit, -(w - w_ref_) / kUnit, -1.0;
+  a_ = params_.forgetting * a_ + phi * phi.transpose();
+  b_ = params_.forgetting * b_;  // f_n = 0
+  ++samples_;
+  solve();
+}
+
 void SurfaceEstimator::solve() noexcept {
   const double inv_var = 1.0 / (params_.noise_std * params_.noise_std);
   Mat4 info = a_ * inv_var;

@@ -71,6 +71,10 @@ class EstimatedBoundController final : public teleop::Controller {
   PredictiveBound::State axis_{};
   BoundDiagnostics diag_{};
   bool holding_ = false;
+  static constexpr int kContactTicks = 10;  ///< a contact lasting this long teaches the estimator
+  int contact_ticks_ = 0;
+  double last_s_d_ = 0.0;
+  static constexpr double kContradiction = 0.5e-3;  ///< free space this far inside the estimate
   Vec3 p_c_ = Vec3::Zero();
   Vec3 last_p_h_ = Vec3::Zero();
   Quat last_q_h_ = Quat::Identity();

@@ -68,6 +68,9 @@ class SurfaceEstimator {
   void reset() noexcept;
   /// Adds one sample: updates the fit when f_n > contact_force. Allocation-free.
   void update(const Sample& x) noexcept;
+  /// Adds a free-space sample (f_n = 0) where the fit predicts contact: the surface is not
+  /// there, so the fit moves its rest position beyond x. Ignored before the first contact.
+  void contradict(double s, double u, double w) noexcept;
   /// The estimate at the in-plane point (u, w) (absolute coordinates, as in Sample).
   Estimate at(double u, double w) const noexcept;
 
