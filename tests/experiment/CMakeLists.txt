@@ -17,6 +17,5 @@ add_test(NAME experiment.robustness_D
           -DCLAIMS=${CMAKE_CURRENT_SOURCE_DIR}/robustness-D.yaml
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_robustness.cmake)
 # DISABLED until D holds 15 N on the stiff and the tilted board (docs/experiment.md, "Scenario D:
-# robustness": today it holds only on the soft one); run it with ctest -R robustness_D -C ...
-# after removing the property, or directly with cmake -P as above.
+# robustness": today it holds only on the soft one); the cmake -P command there runs it.
 set_tests_properties(experiment.robustness_D PROPERTIES LABELS sim DISABLED TRUE)
