@@ -9,3 +9,14 @@ add_test(NAME experiment.reduced_batch
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/reduced -P ${CMAKE_CURRENT_SOURCE_DIR}/check_reduced.cmake)
 set_tests_properties(experiment.reduced_batch PROPERTIES LABELS sim)
 teleop_test_timeout(240 experiment.reduced_batch)
+
+# Scenario D (issue #20): its bar over the operators is resources/claims/scenario-D.yaml (checked
+# by any batch with C, D and freehand); this test checks its robustness to the board.
+add_test(NAME experiment.robustness_D
+  COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:teleop-console>
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/robustness-D
+          -DCLAIMS=${CMAKE_CURRENT_SOURCE_DIR}/robustness-D.yaml
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/check_robustness.cmake)
+# DISABLED until D holds 15 N on the stiff and the tilted board (docs/experiment.md, "Scenario D:
+# robustness": today it holds only on the soft one); the cmake -P command there runs it.
+set_tests_properties(experiment.robustness_D PROPERTIES LABELS sim DISABLED TRUE)

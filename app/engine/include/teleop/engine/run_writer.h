@@ -81,6 +81,7 @@ class RunWriter {
   bool passivity_ = false;  ///< the passivity columns are written (passivity.mode != off)
   int decimation_ = 1;      ///< LogOptions::decimation
   long long ticks_ = 0;     ///< ticks added so far
+  bool tank_ = false;       ///< the tank_J column is written (feedback tank.enabled: true)
   CsvFile log_;
   CsvFile trace_;
   HandwritingRecorder handwriting_;
