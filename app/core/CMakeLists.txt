@@ -5,6 +5,7 @@ add_library(teleop_core STATIC
   src/names.cpp
   src/clock.cpp
   src/mapping.cpp
+  src/teleop_modes.cpp
   src/tremor_filter.cpp
   src/orientation_filter.cpp
   src/contact_classifier.cpp

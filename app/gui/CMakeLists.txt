@@ -18,8 +18,9 @@ endif()
 
 set(CMAKE_AUTOMOC ON)
 add_library(teleop-gui SHARED
-  gui_main.cpp main_window.cpp loop_runner.cpp plot_dock.cpp params_dock.cpp scene_view.cpp
-  urdf_model.cpp recording_control.cpp episode_timeline.cpp safety_status.cpp)
+  gui_main.cpp main_window.cpp main_window_menus.cpp main_window_episodes.cpp main_window_util.cpp
+  loop_runner.cpp plot_dock.cpp wrench_plot.cpp loop_plot.cpp params_dock.cpp teleop_panel.cpp
+  scene_view.cpp urdf_model.cpp recording_control.cpp episode_timeline.cpp safety_status.cpp)
 target_include_directories(teleop-gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teleop-gui PUBLIC
   teleop_plugin_host teleop_engine teleop_recording teleop_plugin_sdk_gui Qt6::Widgets Qt6::OpenGLWidgets Qt6::PrintSupport

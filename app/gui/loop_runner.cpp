@@ -48,6 +48,7 @@ void LoopRunner::reconfigure(std::unique_ptr<Session> s) {
 }
 void LoopRunner::set_running(bool r) { push({r ? Cmd::kRun : Cmd::kPause, nullptr}); }
 void LoopRunner::step() { push({Cmd::kStep, nullptr}); }
+void LoopRunner::set_teleop(const TeleopModes::Params& p) { push({Cmd::kTeleop, nullptr, p}); }
 
 void LoopRunner::publish(const TickRecord& r) {
   if (!ring_.push(r)) dropped_.fetch_add(1, std::memory_order_relaxed);
@@ -91,6 +92,9 @@ bool LoopRunner::handle(Command& c) {
     case Cmd::kStep:
       if (!running_.load()) ++pending_steps_;
       break;
+    case Cmd::kTeleop:
+      if (session_) session_->set_teleop(c.teleop);
+      break;
   }
   if (!running_.load() && pacer_) {
     overruns_base_ += pacer_->overruns();
@@ -109,6 +113,8 @@ void LoopRunner::thread_main() {
   auto window_start = clock::now();
   std::int64_t window_ticks = 0;
   TickRecord rec;
+  auto last_tick_time = clock::now();
+  std::int64_t last_overruns = 0;
   for (;;) {
     if (has_cmd_.load(std::memory_order_acquire)) {
       std::deque<Command> cmds;
@@ -144,10 +150,23 @@ void LoopRunner::thread_main() {
       pace_tick_ = 0;
       window_start = clock::now();
       window_ticks = 0;
+      last_tick_time = clock::now();
+      last_overruns = pacer_->overruns();
     }
     pacer_->wait_for_tick(pace_tick_++);
+    const auto now = clock::now();
     session_->tick(rec);
     publish(rec);
+    if (pace_tick_ > 1) {  // the first tick after a (re)start has no previous one
+      LoopSample ls;
+      ls.t = rec.t;
+      ls.period_us = static_cast<float>(
+          std::chrono::duration<double, std::micro>(now - last_tick_time).count());
+      ls.overrun = pacer_->overruns() > last_overruns ? 1 : 0;
+      periods_.push(ls);  // dropped when the GUI is behind: statistics only
+    }
+    last_tick_time = now;
+    last_overruns = pacer_->overruns();
     outcome_.store(static_cast<int>(session_->outcome()), std::memory_order_relaxed);
     overruns_.store(overruns_base_ + pacer_->overruns(), std::memory_order_relaxed);
     const std::int64_t late_us = pacer_->max_lateness_ns() / 1000;

@@ -20,6 +20,15 @@ namespace teleop::gui {
 /// Ring between the loop (producer) and the GUI (consumer): 16 s at 1 kHz.
 using TickRing = SpscRing<TickRecord, 16384>;
 
+/// One measured loop period (real-time running only).
+struct LoopSample {
+  double t = 0.0;            ///< sim time of the tick (s)
+  float period_us = 0.0f;    ///< wall-clock time since the previous tick (us)
+  std::uint8_t overrun = 0;  ///< 1 when the pacer counted an overrun on this tick
+};
+/// Ring of loop periods (GUI drains it for the loop-period plot).
+using LoopRing = SpscRing<LoopSample, 16384>;
+
 /// Owns the loop thread and the Session running on it.
 class LoopRunner {
  public:
@@ -37,9 +46,13 @@ class LoopRunner {
   void set_running(bool running);
   /// Runs exactly one tick while paused.
   void step();
+  /// Replaces the session's teleop modes at the next tick boundary (Session::set_teleop).
+  void set_teleop(const TeleopModes::Params& p);
 
   /// The published records (GUI thread pops).
   TickRing& ring() { return ring_; }
+  /// The measured loop periods (GUI thread pops).
+  LoopRing& periods() { return periods_; }
 
   // Statistics, written by the loop, read by anyone.
   bool running() const { return running_.load(); }
@@ -58,10 +71,11 @@ class LoopRunner {
   std::string scheduling_note() const;
 
  private:
-  enum class Cmd { kLoad, kReconfigure, kRun, kPause, kStep, kQuit };
+  enum class Cmd { kLoad, kReconfigure, kRun, kPause, kStep, kTeleop, kQuit };
   struct Command {
     Cmd cmd;
     std::unique_ptr<Session> session;
+    TeleopModes::Params teleop{};
   };
   void push(Command c);
   void thread_main();
@@ -73,6 +87,7 @@ class LoopRunner {
   std::atomic<bool> has_cmd_{false};
   std::thread thread_;
   TickRing ring_;
+  LoopRing periods_;
 
   // Loop-thread-only state.
   std::unique_ptr<Session> session_;

@@ -27,6 +27,7 @@
 #include <cmath>
 
 #include "episode_timeline.h"
+#include "main_window_util.h"
 #include "params_dock.h"
 #include "plot_dock.h"
 #include "recording_control.h"
@@ -36,69 +37,9 @@
 #include "teleop/engine/session.h"
 #include "teleop/host/scenario_paths.h"
 #include "teleop/sdk/gui_panel.h"
+#include "teleop_panel.h"
 
 namespace teleop::gui {
-
-namespace {
-
-const char* contact_name(std::uint8_t s) {
-  switch (static_cast<ContactState>(s)) {
-    case ContactState::kNoContact:
-      return "no contact";
-    case ContactState::kCollision:
-      return "collision";
-    case ContactState::kPenetration:
-      return "penetration";
-    case ContactState::kSaturation:
-      return "saturation";
-  }
-  return "?";
-}
-
-int axis_index(const Scenario& sc) {
-  if (sc.metrics.contains("axis")) {
-    const std::string& a = sc.metrics.get("axis").text;
-    if (a == "x") return 0;
-    if (a == "y") return 1;
-  }
-  return 2;
-}
-
-double metric_value(const Scenario& sc, const char* key, double fallback) {
-  return sc.metrics.contains(key) && !sc.metrics.get(key).numbers.empty()
-             ? sc.metrics.get(key).numbers[0]
-             : fallback;
-}
-
-V3 vec_or(const ParamValues& p, const char* a, const char* b, V3 fallback) {
-  for (const char* key : {a, b}) {
-    if (p.contains(key) && p.get(key).numbers.size() == 3) {
-      const auto& n = p.get(key).numbers;
-      return {n[0], n[1], n[2]};
-    }
-  }
-  return fallback;
-}
-
-// Configures the plots from the scenario: board normal/point in R_b, the normal in the device
-// frame (R_Hb->Rb transposed), the metrics axis and the freehand figures.
-void configure_plots(PlotPanel* plots, const Scenario& sc) {
-  V3 n = vec_or(sc.remote.values, "board.normal", "wall.normal", {0, 0, 1});
-  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  if (len > 0) n = {n[0] / len, n[1] / len, n[2] / len};
-  const V3 point = vec_or(sc.remote.values, "board.point", "wall.point", {0, 0, 0});
-  V3 nd = n;
-  if (sc.mapping.contains("rotation") && sc.mapping.get("rotation").numbers.size() == 9) {
-    const auto& r = sc.mapping.get("rotation").numbers;  // rows of R_Hb->Rb
-    for (int c = 0; c < 3; ++c) nd[c] = r[c] * n[0] + r[3 + c] * n[1] + r[6 + c] * n[2];
-  }
-  plots->configure(axis_index(sc), n, point, nd, metric_value(sc, "human_mean_N", -7.25),
-                   metric_value(sc, "human_peak_N", -12.16));
-  const bool passivity = sc.passivity.contains("mode") && sc.passivity.text("mode") != "off";
-  plots->set_passivity(passivity, passivity ? sc.passivity.scalar("power_scale") : 1.0);
-}
-
-}  // namespace
 
 MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainWindow(parent) {
   host_.load_all(host::PluginHost::search_path(plugin_dirs), registry_);
@@ -146,11 +87,33 @@ MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainW
 
   params_ = new ParamsPanel(registry_, this);
   auto* params_dock = new QDockWidget(tr("Plugins & parameters"), this);
+  params_dock_ = params_dock;
   params_dock->setObjectName(QStringLiteral("paramsDock"));
   params_dock->setWidget(params_);
   addDockWidget(Qt::LeftDockWidgetArea, params_dock);
   connect(params_, &ParamsPanel::apply_requested, this, [this] { apply_parameters(); });
-  resizeDocks({params_dock, plot_dock}, {270, 470}, Qt::Horizontal);
+
+  // Teleop: state panel and run-time modes, tabbed with the parameters (the state shows first).
+  teleop_ = new TeleopPanel(this);
+  teleop_dock_ = new QDockWidget(tr("Teleop"), this);
+  teleop_dock_->setObjectName(QStringLiteral("teleopDock"));
+  teleop_dock_->setWidget(teleop_);
+  addDockWidget(Qt::LeftDockWidgetArea, teleop_dock_);
+  tabifyDockWidget(params_dock, teleop_dock_);
+  teleop_dock_->raise();
+  connect(teleop_, &TeleopPanel::changed, this, [this](const TeleopModes::Params& p) {
+    runner_->set_teleop(p);  // applied between two ticks, logged as a teleop_settings event
+    if (lock_t_ && lock_t_->isChecked() != p.lock_translation)
+      lock_t_->setChecked(p.lock_translation);
+    if (lock_r_ && lock_r_->isChecked() != p.lock_rotation) lock_r_->setChecked(p.lock_rotation);
+    statusBar()->showMessage(tr("Teleop modes: scale ×%1%2%3, feedback %4 (at the next tick)")
+                                 .arg(p.motion_scale, 0, 'g', 3)
+                                 .arg(p.lock_translation ? tr(", translation locked") : QString())
+                                 .arg(p.lock_rotation ? tr(", rotation locked") : QString())
+                                 .arg(p.feedback_scale, 0, 'g', 3),
+                             5000);
+  });
+  resizeDocks({params_dock, plot_dock}, {340, 460}, Qt::Horizontal);
 
   // Device dock: the panel a device plugin provides (hidden when it provides none).
   device_stack_ = new QStackedWidget(this);
@@ -202,133 +165,6 @@ MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainW
 MainWindow::~MainWindow() {
   stop_recording(QStringLiteral("window closed"));  // finalize the file
   runner_.reset();
-}
-
-void MainWindow::build_menus() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
-  file->addAction(
-      tr("Open &episode…"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O), this, [this] {
-        const QString f = QFileDialog::getOpenFileName(this, tr("Open episode"),
-                                                       QFileInfo(default_episode_path()).path(),
-                                                       tr("HDF5 episodes (*.h5 *.hdf5)"));
-        if (!f.isEmpty()) open_episode(f);
-      });
-  file->addAction(tr("&Close episode"), this, &MainWindow::close_episode);
-  file->addSeparator();
-  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
-
-  scenario_menu_ = menuBar()->addMenu(tr("&Scenario"));
-  recent_menu_ = new QMenu(tr("&Recent"), this);
-  rebuild_scenario_menu();
-
-  QMenu* sim = menuBar()->addMenu(tr("S&imulation"));
-  start_pause_ = sim->addAction(tr("&Start"), this, &MainWindow::toggle_run);
-  start_pause_->setShortcut(Qt::Key_Space);
-  start_pause_->setShortcutContext(Qt::WindowShortcut);
-  step_ = sim->addAction(tr("Single s&tep"), this, &MainWindow::step_once);
-  step_->setShortcut(Qt::Key_Period);
-  reset_ = sim->addAction(tr("&Reset"), this, &MainWindow::reset);
-  reset_->setShortcut(Qt::CTRL | Qt::Key_R);
-
-  QMenu* rec = menuBar()->addMenu(tr("&Record"));
-  record_ = rec->addAction(tr("● &Record"), this, &MainWindow::toggle_recording);
-  record_->setCheckable(true);
-  record_->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_R));
-  record_->setToolTip(tr("Start/stop recording an HDF5 episode (default file name)"));
-  rec->addAction(tr("Record &to…"), this, [this] {
-    const QString f = QFileDialog::getSaveFileName(
-        this, tr("Record episode to"), default_episode_path(), tr("HDF5 episodes (*.h5 *.hdf5)"));
-    if (!f.isEmpty()) start_recording(f);
-  });
-  record_images_ = rec->addAction(tr("Record camera &images (3D view)"));
-  record_images_->setCheckable(true);
-  record_images_->setChecked(true);
-
-  QMenu* view = menuBar()->addMenu(tr("&View"));
-  view->addAction(tr("Camera: &front"), QKeySequence(Qt::ALT | Qt::Key_1), this,
-                  [this] { scene_->set_camera(CameraPreset::kFront); });
-  view->addAction(tr("Camera: &side"), QKeySequence(Qt::ALT | Qt::Key_2), this,
-                  [this] { scene_->set_camera(CameraPreset::kSide); });
-  view->addAction(tr("Camera: &tool"), QKeySequence(Qt::ALT | Qt::Key_3), this,
-                  [this] { scene_->set_camera(CameraPreset::kTool); });
-  view->addSeparator();
-  for (QDockWidget* d : findChildren<QDockWidget*>()) view->addAction(d->toggleViewAction());
-
-  QMenu* plugins = menuBar()->addMenu(tr("&Plugins"));
-  plugins->addAction(tr("&Plugins…"), this, &MainWindow::show_plugins_dialog);
-
-  QToolBar* tb = addToolBar(tr("Simulation"));
-  tb->setObjectName(QStringLiteral("simToolbar"));
-  tb->addAction(start_pause_);
-  tb->addAction(step_);
-  tb->addAction(reset_);
-  tb->addAction(record_);
-  tb->addSeparator();
-  tb->addAction(tr("Front"), this, [this] { scene_->set_camera(CameraPreset::kFront); });
-  tb->addAction(tr("Side"), this, [this] { scene_->set_camera(CameraPreset::kSide); });
-  tb->addAction(tr("Tool"), this, [this] { scene_->set_camera(CameraPreset::kTool); });
-}
-
-QString MainWindow::user_scenario_dir() {
-  return QDir(QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation))
-      .filePath(QStringLiteral("teleop-console/scenarios"));
-}
-
-QStringList MainWindow::scenario_files() const {
-  QStringList files;
-  for (const QString& dir :
-       {QDir(resource_dir_).filePath(QStringLiteral("scenarios")), user_scenario_dir()}) {
-    const QDir d(dir);
-    for (const QString& f : d.entryList({QStringLiteral("*.yaml"), QStringLiteral("*.yml")},
-                                        QDir::Files, QDir::Name)) {
-      files << d.absoluteFilePath(f);
-    }
-  }
-  return files;
-}
-
-void MainWindow::rebuild_scenario_menu() {
-  scenario_menu_->clear();
-  scenario_actions_.clear();
-  const QStringList files = scenario_files();
-  for (int i = 0; i < files.size(); ++i) {
-    const QString path = files[i];
-    QAction* a = scenario_menu_->addAction(QFileInfo(path).completeBaseName(), this,
-                                           [this, path] { open_scenario(path); });
-    a->setToolTip(path);
-    if (i < 9) a->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_1 + i)));
-    scenario_actions_ << a;
-  }
-  scenario_menu_->addSeparator();
-  scenario_menu_->addAction(tr("&Open scenario…"), QKeySequence::Open, this, [this] {
-    const QString f = QFileDialog::getOpenFileName(this, tr("Open scenario"), user_scenario_dir(),
-                                                   tr("Scenarios (*.yaml *.yml)"));
-    if (!f.isEmpty()) open_scenario(f);
-  });
-  recent_menu_->clear();
-  const QStringList recent = QSettings().value(QStringLiteral("recentScenarios")).toStringList();
-  for (const QString& r : recent) recent_menu_->addAction(r, this, [this, r] { open_scenario(r); });
-  recent_menu_->setEnabled(!recent.isEmpty());
-  scenario_menu_->addMenu(recent_menu_);
-  scenario_menu_->addSeparator();
-  scenario_menu_->addAction(tr("Re&fresh list"), this, &MainWindow::rebuild_scenario_menu);
-}
-
-void MainWindow::add_recent(const QString& path) {
-  QSettings s;
-  QStringList recent = s.value(QStringLiteral("recentScenarios")).toStringList();
-  recent.removeAll(path);
-  recent.prepend(path);
-  while (recent.size() > 8) recent.removeLast();
-  s.setValue(QStringLiteral("recentScenarios"), recent);
-  rebuild_scenario_menu();
-}
-
-void MainWindow::show_error(const QString& title, const QString& text) {
-  last_error_ = text;
-  auto* box = new QMessageBox(QMessageBox::Critical, title, text, QMessageBox::Ok, this);
-  box->setAttribute(Qt::WA_DeleteOnClose);
-  box->open();  // non-blocking: the loop and the GUI keep running
 }
 
 std::unique_ptr<Session> MainWindow::make_session(const Scenario& sc) {
@@ -403,6 +239,7 @@ bool MainWindow::open_scenario(const QString& path, const QStringList& sets) {
   }
   stop_recording(QStringLiteral("scenario switched"));
   if (episode_open()) close_episode();
+  show_initial_state(*session);
   runner_->load(std::move(session));
   scenario_ = sc;
   has_scenario_ = true;
@@ -413,7 +250,10 @@ bool MainWindow::open_scenario(const QString& path, const QStringList& sets) {
   last_tick_ = -1;
   configure_plots(plots_, sc);
   scene_->set_scenario(sc, resource_dir_);
+  scene_->show_state(initial_);  // the scenario's initial pose, no force, before Start
   params_->set_scenario(sc);
+  teleop_->set_scenario(sc);
+  show_teleop_state();
   update_device_panel(sc);
   setWindowTitle(tr("%1 — Teleop Console").arg(QString::fromStdString(sc.name)));
   start_pause_->setText(tr("&Start"));
@@ -468,7 +308,11 @@ void MainWindow::reset() {
   pause();
   stop_recording(QStringLiteral("reset"));
   try {
-    runner_->load(make_session(scenario_));
+    Scenario sc = scenario_;
+    sc.teleop = teleop_values(teleop_->params());  // the modes set at run time stay
+    auto session = make_session(sc);
+    show_initial_state(*session);
+    runner_->load(std::move(session));
   } catch (const std::exception& e) {
     show_error(tr("Reset failed"), QString::fromUtf8(e.what()));
     return;
@@ -479,6 +323,18 @@ void MainWindow::reset() {
   last_tick_ = -1;
   plots_->clear();
   scene_->clear_trace();
+  scene_->show_state(initial_);
+  show_teleop_state();
+}
+
+void MainWindow::show_initial_state(const Session& s) { s.initial_record(initial_); }
+
+void MainWindow::show_teleop_state() {
+  const Outcome o = runner_->outcome();
+  const bool stopped = safety_latched_ || o == Outcome::kSafetyStop || o == Outcome::kChalkBroken;
+  const TeleopStatus st = teleop_status(last_, have_last_, stopped);
+  teleop_->show_status(st, last_, have_last_);
+  scene_->set_teleop_status(st.text, st.colour);
 }
 
 bool MainWindow::apply_parameters() {
@@ -490,6 +346,7 @@ bool MainWindow::apply_parameters() {
     params_->show_status(tr("Refused: %1").arg(error), true);
     return false;
   }
+  sc.teleop = teleop_values(teleop_->params());  // keep the run-time teleop modes
   std::unique_ptr<Session> session;
   try {
     session = make_session(sc);
@@ -518,8 +375,13 @@ void MainWindow::drain() {
   if (episode_open()) {  // the timeline owns the scene and plots; the loop is paused
     while (runner_->ring().pop(r)) {
     }
+    LoopSample drop;
+    while (runner_->periods().pop(drop)) {
+    }
     return;
   }
+  LoopSample ls;
+  while (runner_->periods().pop(ls)) plots_->add_period(ls);
   while (runner_->ring().pop(r)) {
     if (r.tick <= last_tick_) {  // a new session started: clear the plots and the trace
       plots_->clear();
@@ -557,6 +419,7 @@ void MainWindow::drain() {
   }
   if (start_pause_->text() == tr("&Pause") && !runner_->running() && o != Outcome::kRunning)
     pause();
+  show_teleop_state();
   scene_->update();
 }
 
@@ -581,165 +444,6 @@ void MainWindow::update_status() {
   st_note_->setText(tr("%1 · 3D %2 fps")
                         .arg(QString::fromStdString(runner_->scheduling_note()))
                         .arg(scene_->fps(), 0, 'f', 0));
-}
-
-QString MainWindow::default_episode_path() const {
-  const QString dir = QDir(QStandardPaths::writableLocation(QStandardPaths::GenericDataLocation))
-                          .filePath(QStringLiteral("teleop-console/episodes"));
-  QString name = has_scenario_ ? QFileInfo(scenario_path_).completeBaseName() : QString();
-  if (name.isEmpty()) name = QStringLiteral("episode");
-  return QDir(dir).filePath(
-      QStringLiteral("%1-%2.h5")
-          .arg(name, QDateTime::currentDateTime().toString(QStringLiteral("yyyyMMdd-HHmmss"))));
-}
-
-bool MainWindow::recording() const { return recording_->active(); }
-
-bool MainWindow::start_recording(const QString& path_in) {
-  if (!has_scenario_ || episode_open()) {
-    show_error(tr("Not recording"), tr("Load a scenario (and close the episode) first."));
-    update_record_indicator();
-    return false;
-  }
-  const QString path = path_in.isEmpty() ? default_episode_path() : path_in;
-  QDir().mkpath(QFileInfo(path).absolutePath());
-  try {
-    recording_->start(path, gui_episode_info(scenario_, registry_), record_images_->isChecked());
-  } catch (const std::exception& e) {
-    show_error(tr("Not recording"), QString::fromUtf8(e.what()));
-    update_record_indicator();
-    return false;
-  }
-  last_error_.clear();
-  update_record_indicator();
-  return true;
-}
-
-bool MainWindow::stop_recording(const QString& outcome) {
-  if (!recording_ || !recording_->active()) return true;
-  bool ok = true;
-  try {
-    last_summary_ = recording_->stop(outcome.toStdString());
-    statusBar()->showMessage(tr("Recorded %1").arg(last_summary_), 10000);
-  } catch (const std::exception& e) {
-    ok = false;
-    show_error(tr("Recording failed"), QString::fromUtf8(e.what()));
-  }
-  update_record_indicator();
-  return ok;
-}
-
-void MainWindow::toggle_recording() {
-  if (recording_->active()) {
-    stop_recording();
-  } else {
-    start_recording();
-  }
-}
-
-void MainWindow::update_record_indicator() {
-  const bool on = recording_->active();
-  if (record_->isChecked() != on) record_->setChecked(on);
-  record_->setText(on ? tr("■ Stop &recording") : tr("● &Record"));
-  st_rec_->setVisible(on);
-  if (!on) return;
-  const double s = recording_->elapsed_s();
-  QString text = tr("● REC %1:%2  %3  %4 ticks")
-                     .arg(static_cast<int>(s) / 60, 2, 10, QLatin1Char('0'))
-                     .arg(std::fmod(s, 60.0), 4, 'f', 1, QLatin1Char('0'))
-                     .arg(QFileInfo(recording_->path()).fileName())
-                     .arg(recording_->ticks());
-  if (recording_->frames() > 0) {
-    text += tr(", %1 frames (%2 repeated)")
-                .arg(recording_->frames())
-                .arg(recording_->repeated_frames());
-  }
-  st_rec_->setText(text);
-}
-
-bool MainWindow::episode_open() const { return timeline_->episode() != nullptr; }
-
-bool MainWindow::open_episode(const QString& path) {
-  std::unique_ptr<recording::EpisodeReader> ep;
-  try {
-    ep = std::make_unique<recording::EpisodeReader>(path.toStdString());
-  } catch (const std::exception& e) {
-    show_error(tr("Episode not opened"), QString::fromUtf8(e.what()));
-    return false;
-  }
-  // The scene (board, arm) comes from the episode's resolved scenario; when it no longer loads
-  // (a plugin missing here), the current scenario's scene is used and the status bar says why.
-  Scenario sc = scenario_;
-  QString scene_note;
-  try {
-    // Relative paths in the resolved YAML are the defaults (e.g. urdf: robots/ur5e.urdf), which
-    // are relative to the resource folder.
-    sc = load_scenario_text(ep->scenario_yaml(), path.toStdString() + " (scenario_yaml)",
-                            resource_dir_.toStdString(), {}, registry_);
-  } catch (const std::exception& e) {
-    if (!has_scenario_) {
-      show_error(tr("Episode not opened"), QString::fromUtf8(e.what()));
-      return false;
-    }
-    scene_note = tr("episode scenario not loaded (%1): showing it in the current scene")
-                     .arg(QString::fromUtf8(e.what()));
-  }
-  pause();
-  stop_recording(QStringLiteral("episode opened"));
-  scene_->set_scenario(sc, resource_dir_);
-  configure_plots(plots_, sc);
-  timeline_->open(std::move(ep));
-  timeline_bar_->show();
-  setWindowTitle(tr("%1 — episode %2 — Teleop Console")
-                     .arg(QString::fromStdString(sc.name), QFileInfo(path).fileName()));
-  if (!scene_note.isEmpty()) statusBar()->showMessage(scene_note, 15000);
-  last_error_.clear();
-  return true;
-}
-
-void MainWindow::close_episode() {
-  if (!episode_open()) return;
-  timeline_->close_episode();
-  timeline_bar_->hide();
-  plots_->clear();
-  if (has_scenario_) {
-    scene_->set_scenario(scenario_, resource_dir_);
-    configure_plots(plots_, scenario_);
-    if (have_last_) scene_->show_state(last_);
-    setWindowTitle(tr("%1 — Teleop Console").arg(QString::fromStdString(scenario_.name)));
-  }
-}
-
-void MainWindow::show_plugins_dialog() {
-  QDialog dlg(this);
-  dlg.setWindowTitle(tr("Plugins"));
-  auto* table = new QTableWidget(static_cast<int>(host_.records().size()), 6, &dlg);
-  table->setHorizontalHeaderLabels(
-      {tr("id"), tr("version"), tr("kind"), tr("status"), tr("path"), tr("error")});
-  int row = 0;
-  for (const host::PluginRecord& r : host_.records()) {
-    const QStringList cells{
-        r.id,   r.version,
-        r.kind, r.loaded ? tr("loaded") : (r.built ? tr("FAILED") : tr("missing")),
-        r.path, r.error};
-    for (int c = 0; c < cells.size(); ++c) {
-      auto* item = new QTableWidgetItem(cells[c]);
-      if (!r.loaded) item->setForeground(QColor(190, 0, 0));
-      table->setItem(row, c, item);
-    }
-    ++row;
-  }
-  table->horizontalHeader()->setStretchLastSection(true);
-  table->resizeColumnsToContents();
-  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Close, &dlg);
-  connect(buttons, &QDialogButtonBox::rejected, &dlg, &QDialog::reject);
-  auto* layout = new QVBoxLayout(&dlg);
-  layout->addWidget(new QLabel(
-      tr("Search path: %1").arg(host::PluginHost::search_path({}).join(QStringLiteral(", ")))));
-  layout->addWidget(table);
-  layout->addWidget(buttons);
-  dlg.resize(900, 400);
-  dlg.exec();
 }
 
 }  // namespace teleop::gui

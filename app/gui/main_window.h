@@ -28,6 +28,7 @@ class ParamsPanel;
 class SceneView;
 class RecordingControl;
 class EpisodeTimeline;
+class TeleopPanel;
 
 /// The main window.
 class MainWindow : public QMainWindow {
@@ -62,6 +63,18 @@ class MainWindow : public QMainWindow {
   PlotPanel* plots() const { return plots_; }
   SceneView* scene() const { return scene_; }
   ParamsPanel* params() const { return params_; }
+  /// The Teleop dock's panel (state, run-time modes, limits, scenario description).
+  TeleopPanel* teleop() const { return teleop_; }
+  QDockWidget* teleop_dock() const { return teleop_dock_; }
+  QDockWidget* params_dock() const { return params_dock_; }
+  /// Writes the current parameters and teleop modes as `<name>.yaml` in user_scenario_dir() and
+  /// lists it in the Scenario menu; false (and the reason) on failure.
+  bool save_user_scenario(const QString& name);
+  /// The path save_user_scenario() wrote last.
+  QString last_saved_scenario() const { return last_saved_; }
+  /// Every menu action with a shortcut, as the shortcuts dialog (Help > Keyboard shortcuts)
+  /// shows them (HTML).
+  QString shortcuts_text() const;
   /// Applies the parameter panel's values at the next tick boundary; false (and the reason in
   /// the panel) when a value is invalid or the blocks reject it.
   bool apply_parameters();
@@ -117,6 +130,9 @@ class MainWindow : public QMainWindow {
   void drain();
   void update_status();
   void show_plugins_dialog();
+  void show_shortcuts_dialog();
+  void show_initial_state(const Session& s);
+  void show_teleop_state();
   void show_error(const QString& title, const QString& text);
   std::unique_ptr<Session> make_session(const Scenario& sc);
   void update_device_panel(const Scenario& sc);
@@ -135,6 +151,12 @@ class MainWindow : public QMainWindow {
   SceneView* scene_ = nullptr;
   PlotPanel* plots_ = nullptr;
   ParamsPanel* params_ = nullptr;
+  TeleopPanel* teleop_ = nullptr;
+  QDockWidget* teleop_dock_ = nullptr;
+  QDockWidget* params_dock_ = nullptr;
+  QAction* lock_t_ = nullptr;
+  QAction* lock_r_ = nullptr;
+  QString last_saved_;
   QDockWidget* device_dock_ = nullptr;
   QStackedWidget* device_stack_ = nullptr;
   std::map<std::string, QWidget*> device_panels_;  // plugin id -> its panel (created once)
@@ -156,6 +178,7 @@ class MainWindow : public QMainWindow {
   QTimer* plot_timer_ = nullptr;
   std::int64_t last_tick_ = -1;
   TickRecord last_{};
+  TickRecord initial_{};  ///< the loaded session's state before its first tick
   bool have_last_ = false;
   bool safety_latched_ = false;
   std::unique_ptr<RecordingControl> recording_;

@@ -2,57 +2,73 @@
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QDoubleSpinBox>
-#include <QFormLayout>
-#include <QGridLayout>
 #include <QHBoxLayout>
+#include <QHeaderView>
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
-#include <QScrollArea>
-#include <QSpinBox>
 #include <QTabWidget>
+#include <QTreeWidget>
 #include <QVBoxLayout>
-#include <algorithm>
-#include <cmath>
 
 namespace teleop::gui {
 
 namespace {
 
-constexpr double kSpinLimit = 1e9;  // editors accept out-of-range values so Apply can say why
+QString range_text(const ParamSpec& s) {
+  if (!s.choices.empty()) {
+    QStringList c;
+    for (const auto& x : s.choices) c << QString::fromStdString(x);
+    return c.join(QStringLiteral(", "));
+  }
+  if (s.element_count() > 0 && s.type != ParamType::kBool && (s.min > -1e299 || s.max < 1e299))
+    return QStringLiteral("%1 .. %2")
+        .arg(QString::fromStdString(format_double(s.min)),
+             QString::fromStdString(format_double(s.max)));
+  return {};
+}
 
 QString tooltip(const ParamSpec& s) {
-  QString t = QString::fromStdString(s.description);
-  if (!s.unit.empty()) t += QStringLiteral("\nunit: ") + QString::fromStdString(s.unit);
-  if (s.element_count() > 0 && s.type != ParamType::kBool && (s.min > -1e299 || s.max < 1e299)) {
-    t += QStringLiteral("\nrange: %1 .. %2").arg(s.min).arg(s.max);
+  QString t = QStringLiteral("<b>%1</b> (%2)<br>%3")
+                  .arg(QString::fromStdString(s.name), QLatin1String(to_string(s.type)),
+                       QString::fromStdString(s.description).toHtmlEscaped());
+  if (!s.unit.empty()) t += QStringLiteral("<br>unit: ") + QString::fromStdString(s.unit);
+  if (const QString r = range_text(s); !r.isEmpty()) t += QStringLiteral("<br>range: ") + r;
+  return t;
+}
+
+/// "a, b, c" (rows separated by "; " for a matrix), shortest round-trip numbers.
+QString numbers_text(const ParamSpec& spec, const std::vector<double>& n) {
+  QString t;
+  for (size_t i = 0; i < n.size(); ++i) {
+    if (i > 0)
+      t += (spec.element_count() == 9 && i % 3 == 0) ? QStringLiteral("; ") : QStringLiteral(", ");
+    t += spec.type == ParamType::kInt ? QString::number(static_cast<long long>(n[i]))
+                                      : QString::fromStdString(format_double(n[i]));
   }
   return t;
 }
 
-QDoubleSpinBox* number_box(const ParamSpec& s) {
-  auto* b = new QDoubleSpinBox;
-  // Wide enough for the table's own range (a Young's modulus is 3e9 Pa).
-  b->setRange(std::min(-kSpinLimit, std::max(s.min, -1e15)),
-              std::max(kSpinLimit, std::min(s.max, 1e15)));
-  b->setDecimals(5);
-  b->setKeyboardTracking(false);
-  if (!s.unit.empty()) b->setSuffix(QStringLiteral(" ") + QString::fromStdString(s.unit));
-  b->setToolTip(tooltip(s));
-  b->setMinimumWidth(70);
-  return b;
-}
-
-/// The box's value, or the exact value last written into it when the box still shows that value
-/// (QDoubleSpinBox rounds to its decimals).
-double exact_value(const QDoubleSpinBox* b) {
-  const QVariant exact = b->property("exactValue");
-  if (exact.isValid()) {
-    const double x = exact.toDouble();
-    if (std::abs(b->value() - x) <= 0.5 * std::pow(10.0, -b->decimals()) * (1.0 + 1e-9)) return x;
+/// Parses `text` into `n` numbers; false and the reason when it does not parse.
+bool parse_numbers(const QString& text, int n, std::vector<double>& out, std::string& why) {
+  QString s = text;
+  s.remove(QLatin1Char('[')).remove(QLatin1Char(']')).replace(QLatin1Char(';'), QLatin1Char(','));
+  const QStringList parts = s.split(QLatin1Char(','), Qt::SkipEmptyParts);
+  if (parts.size() != n) {
+    why = n == 1 ? "expected one number" : "expected " + std::to_string(n) + " numbers";
+    return false;
   }
-  return b->value();
+  out.clear();
+  for (const QString& p : parts) {
+    bool ok = false;
+    const double x = p.trimmed().toDouble(&ok);
+    if (!ok) {
+      why = "'" + p.trimmed().toStdString() + "' is not a number";
+      return false;
+    }
+    out.push_back(x);
+  }
+  return true;
 }
 
 }  // namespace
@@ -60,12 +76,14 @@ double exact_value(const QDoubleSpinBox* b) {
 ParamsPanel::ParamsPanel(const BlockRegistry& registry, QWidget* parent)
     : QWidget(parent), registry_(registry) {
   tabs_ = new QTabWidget(this);
+  tabs_->setDocumentMode(true);
   for (BlockKind k :
        {BlockKind::kDevice, BlockKind::kController, BlockKind::kFeedback, BlockKind::kRemote}) {
     Section s;
     s.kind = k;
     auto* page = new QWidget;
     auto* v = new QVBoxLayout(page);
+    v->setContentsMargins(2, 2, 2, 2);
     s.chooser = new QComboBox;
     for (const std::string& id : registry_.ids(k)) s.chooser->addItem(QString::fromStdString(id));
     s.chooser->setToolTip(tr("Plugin implementing the %1").arg(QLatin1String(to_string(k))));
@@ -73,12 +91,22 @@ ParamsPanel::ParamsPanel(const BlockRegistry& registry, QWidget* parent)
     row->addWidget(new QLabel(tr("Plugin:")));
     row->addWidget(s.chooser, 1);
     v->addLayout(row);
-    auto* scroll = new QScrollArea;
-    scroll->setWidgetResizable(true);
-    s.page = new QWidget;
-    s.form = new QFormLayout(s.page);
-    scroll->setWidget(s.page);
-    v->addWidget(scroll, 1);
+    s.about = new QLabel;
+    s.about->setWordWrap(true);
+    v->addWidget(s.about);
+    s.tree = new QTreeWidget;
+    s.tree->setObjectName(QStringLiteral("params_%1").arg(QLatin1String(to_string(k))));
+    s.tree->setColumnCount(3);
+    s.tree->setHeaderLabels({tr("Parameter"), tr("Value"), tr("Unit")});
+    s.tree->setRootIsDecorated(false);
+    s.tree->setIndentation(8);
+    s.tree->setUniformRowHeights(false);
+    s.tree->setSelectionMode(QAbstractItemView::NoSelection);
+    s.tree->header()->setStretchLastSection(false);
+    s.tree->header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
+    s.tree->header()->setSectionResizeMode(1, QHeaderView::Stretch);
+    s.tree->header()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
+    v->addWidget(s.tree, 1);
     tabs_->addTab(page, QString::fromLatin1(to_string(k)));
     sections_.push_back(std::move(s));
   }
@@ -90,9 +118,13 @@ ParamsPanel::ParamsPanel(const BlockRegistry& registry, QWidget* parent)
     });
   }
   status_ = new QLabel(this);
+  status_->setObjectName(QStringLiteral("paramsStatus"));
   status_->setWordWrap(true);
   auto* apply = new QPushButton(tr("Apply at next tick"), this);
   apply->setObjectName(QStringLiteral("applyParams"));
+  apply->setToolTip(
+      tr("Validate every value and switch to the new parameters between two ticks "
+         "(sim time continues)"));
   connect(apply, &QPushButton::clicked, this, &ParamsPanel::apply_requested);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
@@ -115,6 +147,12 @@ PluginSection* ParamsPanel::section_of(Scenario& sc, BlockKind kind) const {
   return nullptr;
 }
 
+QTreeWidget* ParamsPanel::tree(BlockKind kind) const {
+  for (const Section& s : sections_)
+    if (s.kind == kind) return s.tree;
+  return nullptr;
+}
+
 void ParamsPanel::set_scenario(const Scenario& sc) {
   scenario_ = sc;
   for (Section& s : sections_) {
@@ -125,27 +163,43 @@ void ParamsPanel::set_scenario(const Scenario& sc) {
   show_status(QString(), false);
 }
 
+QString ParamsPanel::validate(const Section& s, const Editor& ed) const {
+  ParamValue v;
+  std::string why;
+  if (ed.read(v, why)) why = check_value(ed.spec, v);
+  const QString reason = QString::fromStdString(why);
+  ed.error_item->setText(0, reason.isEmpty() ? QString() : QStringLiteral("⚠ ") + reason);
+  ed.error_item->setHidden(reason.isEmpty());
+  ed.widget->setStyleSheet(reason.isEmpty() ? QString()
+                                            : QStringLiteral("background: #ffd8d8; color: #900"));
+  ed.item->setForeground(0,
+                         reason.isEmpty() ? s.tree->palette().text() : QBrush(QColor(170, 0, 0)));
+  return reason;
+}
+
 void ParamsPanel::rebuild(Section& s, const std::string& plugin, const ParamValues* values) {
-  while (s.form->rowCount() > 0) s.form->removeRow(0);
+  for (const Editor& ed : s.editors) ed.widget->disconnect(this);  // they point into editors
+  s.tree->clear();
   s.editors.clear();
   const BlockRegistry::Entry* e = registry_.find(s.kind, plugin);
   if (!e) {
-    s.form->addRow(new QLabel(tr("plugin '%1' is not loaded").arg(QString::fromStdString(plugin))));
+    s.about->setText(tr("plugin '%1' is not loaded").arg(QString::fromStdString(plugin)));
     return;
   }
-  auto* about =
-      new QLabel(QString::fromStdString(e->info.description + " (v" + e->info.version + ")"));
-  about->setWordWrap(true);
-  s.form->addRow(about);
+  s.about->setText(QString::fromStdString(e->info.description + " (v" + e->info.version + ")"));
   const ParamValues defaults = ParamValues::defaults(e->info.params);
+  s.editors.reserve(e->info.params.size());
   for (const ParamSpec& spec : e->info.params) {
     Editor ed;
     ed.spec = spec;
-    QWidget* w = nullptr;
+    const ParamType type = spec.type;
     const int n = spec.element_count();
-    if (spec.type == ParamType::kBool) {
+    if (type == ParamType::kBool) {
       auto* c = new QCheckBox;
-      ed.read = [c] { return ParamValue{ParamType::kBool, {c->isChecked() ? 1.0 : 0.0}, {}}; };
+      ed.read = [c](ParamValue& v, std::string&) {
+        v = {ParamType::kBool, {c->isChecked() ? 1.0 : 0.0}, {}};
+        return true;
+      };
       ed.write = [c](const ParamValue& v) {
         c->setChecked(!v.numbers.empty() && v.numbers[0] != 0);
       };
@@ -153,92 +207,77 @@ void ParamsPanel::rebuild(Section& s, const std::string& plugin, const ParamValu
         c->setChecked(t == QLatin1String("true"));
         return true;
       };
-      w = c;
-    } else if (spec.type == ParamType::kInt) {
-      auto* b = new QSpinBox;
-      b->setRange(-1000000000, 1000000000);
-      b->setKeyboardTracking(false);
-      if (!spec.unit.empty()) b->setSuffix(QStringLiteral(" ") + QString::fromStdString(spec.unit));
-      ed.read = [b] { return ParamValue{ParamType::kInt, {static_cast<double>(b->value())}, {}}; };
-      ed.write = [b](const ParamValue& v) {
-        if (!v.numbers.empty()) b->setValue(static_cast<int>(v.numbers[0]));
-      };
-      ed.set_text = [b](const QString& t) {
-        bool ok = false;
-        const int x = t.toInt(&ok);
-        if (ok) b->setValue(x);
-        return ok;
-      };
-      w = b;
-    } else if (n > 0) {
-      // scalar, vec3 (three boxes in a row), mat3 (3x3 grid)
-      auto* holder = new QWidget;
-      auto* grid = new QGridLayout(holder);
-      grid->setContentsMargins(0, 0, 0, 0);
-      std::vector<QDoubleSpinBox*> boxes;
-      for (int i = 0; i < n; ++i) {
-        auto* b = number_box(spec);
-        if (n == 9) b->setSuffix(QString());
-        boxes.push_back(b);
-        grid->addWidget(b, n == 9 ? i / 3 : 0, n == 9 ? i % 3 : i);
-      }
-      const ParamType type = spec.type;
-      // A box shows 5 decimals, but an untouched value must round-trip exactly (pi, 5.5e-5, 1e-8
-      // would otherwise change on every Apply): each box keeps the exact value it was given and
-      // returns it while its displayed value is still that value rounded.
-      ed.read = [boxes, type] {
-        ParamValue v{type, {}, {}};
-        for (auto* b : boxes) v.numbers.push_back(exact_value(b));
-        return v;
-      };
-      ed.write = [boxes](const ParamValue& v) {
-        for (size_t i = 0; i < boxes.size() && i < v.numbers.size(); ++i) {
-          boxes[i]->setValue(v.numbers[i]);
-          boxes[i]->setProperty("exactValue", v.numbers[i]);
-        }
-      };
-      ed.set_text = [boxes](const QString& t) {
-        QString s = t;
-        s.remove(QLatin1Char('[')).remove(QLatin1Char(']'));
-        const QStringList parts = s.split(QLatin1Char(','), Qt::SkipEmptyParts);
-        if (parts.size() != static_cast<int>(boxes.size())) return false;
-        for (int i = 0; i < parts.size(); ++i)
-          boxes[static_cast<size_t>(i)]->setValue(parts[i].trimmed().toDouble());
-        return true;
-      };
-      w = holder;
+      ed.text = [c] { return c->isChecked() ? QStringLiteral("true") : QStringLiteral("false"); };
+      ed.widget = c;
     } else if (!spec.choices.empty()) {
       auto* c = new QComboBox;
       for (const auto& ch : spec.choices) c->addItem(QString::fromStdString(ch));
-      const ParamType type = spec.type;
-      ed.read = [c, type] { return ParamValue{type, {}, c->currentText().toStdString()}; };
+      ed.read = [c, type](ParamValue& v, std::string&) {
+        v = {type, {}, c->currentText().toStdString()};
+        return true;
+      };
       ed.write = [c](const ParamValue& v) { c->setCurrentText(QString::fromStdString(v.text)); };
       ed.set_text = [c](const QString& t) {
         c->setCurrentText(t);
         return c->currentText() == t;
       };
-      w = c;
+      ed.text = [c] { return c->currentText(); };
+      ed.widget = c;
     } else {
+      // Numbers and text alike are typed: a number keeps its exact value (shortest round-trip
+      // text), vectors and matrices are one line.
       auto* l = new QLineEdit;
-      const ParamType type = spec.type;
-      ed.read = [l, type] { return ParamValue{type, {}, l->text().toStdString()}; };
-      ed.write = [l](const ParamValue& v) { l->setText(QString::fromStdString(v.text)); };
+      if (n > 0) {
+        ed.read = [l, type, n](ParamValue& v, std::string& why) {
+          v = {type, {}, {}};
+          return parse_numbers(l->text(), n, v.numbers, why);
+        };
+        ed.write = [l, spec](const ParamValue& v) {
+          l->setText(numbers_text(spec, v.numbers));
+          l->setCursorPosition(0);
+        };
+      } else {
+        ed.read = [l, type](ParamValue& v, std::string&) {
+          v = {type, {}, l->text().toStdString()};
+          return true;
+        };
+        ed.write = [l](const ParamValue& v) {
+          l->setText(QString::fromStdString(v.text));
+          l->setCursorPosition(0);
+        };
+      }
       ed.set_text = [l](const QString& t) {
         l->setText(t);
         return true;
       };
-      w = l;
+      ed.text = [l] { return l->text(); };
+      ed.widget = l;
     }
-    w->setToolTip(tooltip(spec));
+    ed.widget->setToolTip(tooltip(spec));
+    ed.item = new QTreeWidgetItem(s.tree);
+    ed.item->setText(0, QString::fromStdString(spec.name));
+    ed.item->setText(2, QString::fromStdString(spec.unit));
+    for (int c = 0; c < 3; ++c) ed.item->setToolTip(c, tooltip(spec));
+    s.tree->setItemWidget(ed.item, 1, ed.widget);
+    ed.error_item = new QTreeWidgetItem(ed.item);
+    ed.error_item->setFirstColumnSpanned(true);
+    ed.error_item->setForeground(0, QColor(180, 0, 0));
+    ed.error_item->setHidden(true);
+    ed.item->setExpanded(true);
     ed.write(values && values->contains(spec.name) ? values->get(spec.name)
                                                    : defaults.get(spec.name));
-    QString label = QString::fromStdString(spec.name);
-    if (!spec.unit.empty() && n != 1)
-      label += QStringLiteral(" (%1)").arg(QString::fromStdString(spec.unit));
-    auto* l = new QLabel(label);
-    l->setToolTip(tooltip(spec));
-    s.form->addRow(l, w);
     s.editors.push_back(std::move(ed));
+  }
+  // Check each value as it is typed or chosen (the editors live as long as their rows).
+  for (size_t i = 0; i < s.editors.size(); ++i) {
+    const Editor* ed = &s.editors[i];
+    const Section* sec = &s;
+    auto check = [this, sec, ed] { validate(*sec, *ed); };
+    if (auto* l = qobject_cast<QLineEdit*>(ed->widget))
+      connect(l, &QLineEdit::textChanged, this, check);
+    if (auto* c = qobject_cast<QComboBox*>(ed->widget))
+      connect(c, &QComboBox::currentTextChanged, this, check);
+    validate(s, *ed);
   }
 }
 
@@ -255,14 +294,15 @@ bool ParamsPanel::edited(Scenario& out, QString& error) const {
     }
     ParamValues values = ParamValues::defaults(e->info.params);
     for (const Editor& ed : s.editors) {
-      const ParamValue v = ed.read();
-      const std::string why = check_value(ed.spec, v);
-      if (!why.empty()) {
-        error = QStringLiteral("%1.%2: %3")
-                    .arg(QLatin1String(to_string(s.kind)), QString::fromStdString(ed.spec.name),
-                         QString::fromStdString(why));
+      if (const QString why = validate(s, ed); !why.isEmpty()) {
+        error =
+            QStringLiteral("%1.%2: %3")
+                .arg(QLatin1String(to_string(s.kind)), QString::fromStdString(ed.spec.name), why);
         return false;
       }
+      ParamValue v;
+      std::string unused;
+      ed.read(v, unused);
       values.set(ed.spec.name, v);
     }
     ps->plugin = id;
@@ -271,17 +311,37 @@ bool ParamsPanel::edited(Scenario& out, QString& error) const {
   return true;
 }
 
-bool ParamsPanel::set_value_text(const QString& key, const QString& text) {
+const ParamsPanel::Editor* ParamsPanel::find(const QString& key, const Section** section) const {
   const int dot = key.indexOf(QLatin1Char('.'));
   const QString kind = key.left(dot);
   const std::string name = key.mid(dot + 1).toStdString();
-  for (Section& s : sections_) {
+  for (const Section& s : sections_) {
     if (kind != QLatin1String(to_string(s.kind))) continue;
-    for (Editor& ed : s.editors) {
-      if (ed.spec.name == name) return ed.set_text(text);
+    for (const Editor& ed : s.editors) {
+      if (ed.spec.name != name) continue;
+      if (section) *section = &s;
+      return &ed;
     }
   }
-  return false;
+  return nullptr;
+}
+
+bool ParamsPanel::set_value_text(const QString& key, const QString& text) {
+  const Section* s = nullptr;
+  const Editor* ed = find(key, &s);
+  if (!ed || !ed->set_text(text)) return false;
+  validate(*s, *ed);
+  return true;
+}
+
+QString ParamsPanel::inline_error(const QString& key) const {
+  const Editor* ed = find(key);
+  return ed && !ed->error_item->isHidden() ? ed->error_item->text(0) : QString();
+}
+
+QString ParamsPanel::value_text(const QString& key) const {
+  const Editor* ed = find(key);
+  return ed ? ed->text() : QString();
 }
 
 void ParamsPanel::show_status(const QString& text, bool error) {

@@ -2,13 +2,19 @@
 
 #include <qcustomplot.h>
 
+#include <QCheckBox>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QFileDialog>
 #include <QHBoxLayout>
 #include <QPushButton>
+#include <QTabWidget>
 #include <QTextStream>
 #include <QVBoxLayout>
+
+#include "loop_plot.h"
+#include "loop_runner.h"
+#include "wrench_plot.h"
 
 namespace teleop::gui {
 
@@ -75,6 +81,13 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   pos_->xAxis->setRange(0, kWindow);
 
   pause_ = new QPushButton(tr("Pause plots"), this);
+  pause_->setToolTip(tr("Freeze the plots (the run continues)"));
+  hold_box_ = new QCheckBox(tr("Hold scale"), this);
+  hold_box_->setObjectName(QStringLiteral("holdScale"));
+  hold_box_->setToolTip(
+      tr("Keep the value axes where they are (zoom with the wheel, drag to pan); off: the axes "
+         "follow the visible data and keep the freehand band in view"));
+  connect(hold_box_, &QCheckBox::toggled, this, &PlotPanel::set_hold_scale);
   pause_->setCheckable(true);
   connect(pause_, &QPushButton::toggled, this, &PlotPanel::set_paused);
   auto* png = new QPushButton(tr("Export PNG…"), this);
@@ -91,19 +104,38 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   });
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(pause_);
+  buttons->addWidget(hold_box_);
   buttons->addWidget(png);
   buttons->addWidget(csv);
   buttons->addStretch();
+  auto* main_tab = new QWidget(this);
+  auto* main_layout = new QVBoxLayout(main_tab);
+  main_layout->setContentsMargins(0, 0, 0, 0);
+  main_layout->addWidget(force_, 3);
+  main_layout->addWidget(pos_, 2);
+  main_layout->addWidget(energy_, 2);
+  wrench_ = new WrenchPlot(this);
+  loop_ = new LoopPlot(this);
+  tabs_ = new QTabWidget(this);
+  tabs_->setObjectName(QStringLiteral("plotTabs"));
+  tabs_->addTab(main_tab, tr("Force && position"));
+  tabs_->addTab(wrench_, tr("Wrench"));
+  tabs_->addTab(loop_, tr("Loop"));
+  tabs_->setTabToolTip(0, tr("Contact force on the board normal with the freehand band, rendered "
+                             "device force, positions on the normal, saturation shading"));
+  tabs_->setTabToolTip(1, tr("Contact wrench (force and torque, end-effector frame) and the force "
+                             "rendered on the device"));
+  tabs_->setTabToolTip(2, tr("Loop period histogram and overruns over time"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addLayout(buttons);
-  layout->addWidget(force_, 3);
-  layout->addWidget(pos_, 2);
-  layout->addWidget(energy_, 2);
+  layout->addWidget(tabs_, 1);
   configure(2, {0, 0, 1}, {0, 0, 0}, {0, 0, 1}, -7.25, -12.16);
 }
 
 void PlotPanel::apply_band(double mean, double peak) {
+  band_lo_ = std::min(mean, peak);
+  band_hi_ = std::max(mean, peak);
   force_->clearItems();
   auto* band = new QCPItemRect(force_);
   band->topLeft->setTypeX(QCPItemPosition::ptAxisRectRatio);
@@ -168,6 +200,8 @@ void PlotPanel::clear() {
                       e_diss_, e_obs_remote_})
     g->data()->clear();
   history_.clear();
+  wrench_->clear();
+  loop_->clear();
   last_t_ = 0.0;
   last_sat_ = 0.0;
   force_->xAxis->setRange(0, kWindow);
@@ -194,12 +228,63 @@ void PlotPanel::add(const TickRecord& r) {
   p_h_->addData(r.t, along(r.p_h));
   p_d_->addData(r.t, along(r.p_d));
   p_c_->addData(r.t, along(r.p_c));
+  wrench_->add(r);
   if (passivity_) {
     e_obs_->addData(r.t, r.e_obs);
     e_diss_->addData(r.t, r.e_diss);
     e_obs_remote_->addData(r.t, r.e_obs_remote / kappa_);
   }
   dirty_ = true;
+}
+
+void PlotPanel::add_period(const LoopSample& s) { loop_->add(s); }
+
+void PlotPanel::set_hold_scale(bool hold) {
+  hold_ = hold;
+  if (hold_box_->isChecked() != hold) hold_box_->setChecked(hold);
+  wrench_->set_hold_scale(hold);
+  dirty_ = true;
+}
+
+std::pair<double, double> PlotPanel::force_range() const {
+  return {force_->yAxis->range().lower, force_->yAxis->range().upper};
+}
+
+std::pair<double, double> PlotPanel::position_range() const {
+  return {pos_->yAxis->range().lower, pos_->yAxis->range().upper};
+}
+
+namespace {
+// Expands `r` (valid when `any`) by the value range of `g` inside the visible time window.
+void expand_visible(QCPGraph* g, const QCPRange& window, QCPRange& r, bool& any) {
+  bool found = false;
+  const QCPRange v = g->data()->valueRange(found, QCP::sdBoth, window);
+  if (!found) return;
+  if (any) {
+    r.expand(v);
+  } else {
+    r = v;
+    any = true;
+  }
+}
+}  // namespace
+
+// Value axes follow the data in the visible window; the force axis keeps 0 and the freehand
+// band in view, so the reference never scrolls away.
+void PlotPanel::autoscale() {
+  const QCPRange window = force_->xAxis->range();
+  bool any = true;
+  QCPRange fr(std::min(0.0, band_lo_), std::max(0.0, band_hi_));
+  for (QCPGraph* g : {f_contact_, f_device_}) expand_visible(g, window, fr, any);
+  const double fpad = std::max(0.5, 0.08 * fr.size());
+  force_->yAxis->setRange(fr.lower - fpad, fr.upper + fpad);
+  any = false;
+  QCPRange pr;
+  for (QCPGraph* g : {p_h_, p_d_, p_c_}) expand_visible(g, window, pr, any);
+  if (any) {
+    const double pad = std::max(1e-3, 0.1 * pr.size());
+    pos_->yAxis->setRange(pr.lower - pad, pr.upper + pad);
+  }
 }
 
 int PlotPanel::point_count() const { return f_contact_->dataCount(); }
@@ -223,17 +308,7 @@ void PlotPanel::refresh() {
   }
   force_->xAxis->setRange(t0, t0 + kWindow);
   pos_->xAxis->setRange(t0, t0 + kWindow);
-  bool found = false;
-  QCPRange pr = p_h_->data()->valueRange(found);
-  if (found) {
-    for (QCPGraph* g : {p_d_, p_c_}) {
-      bool f2 = false;
-      const QCPRange r2 = g->data()->valueRange(f2);
-      if (f2) pr.expand(r2);
-    }
-    const double pad = std::max(1e-3, 0.1 * pr.size());
-    pos_->yAxis->setRange(pr.lower - pad, pr.upper + pad);
-  }
+  if (!hold_) autoscale();
   if (passivity_) {
     energy_->xAxis->setRange(t0, t0 + kWindow);
     bool any = false;
@@ -260,6 +335,9 @@ void PlotPanel::refresh() {
   force_->replot(QCustomPlot::rpQueuedRefresh);
   pos_->replot(QCustomPlot::rpQueuedRefresh);
   if (passivity_) energy_->replot(QCustomPlot::rpQueuedRefresh);
+  // Only the visible tab's extra plots are redrawn.
+  if (tabs_->currentWidget() == wrench_) wrench_->refresh(t0, t0 + kWindow);
+  if (tabs_->currentWidget() == loop_) loop_->refresh();
   const double ms = timer.nsecsElapsed() * 1e-6;
   replot_ms_ = replot_ms_ == 0.0 ? ms : 0.9 * replot_ms_ + 0.1 * ms;
 }
@@ -268,6 +346,9 @@ bool PlotPanel::export_png(const QString& path) {
   force_->replot();
   pos_->replot();
   if (passivity_) energy_->replot();
+  const double t0 = std::max(0.0, last_t_ - kWindow);
+  wrench_->refresh(t0, t0 + kWindow);
+  loop_->refresh();
   return grab().save(path, "PNG");
 }
 

@@ -1,8 +1,10 @@
 #pragma once
 /// \file Live plots (QCustomPlot): board-normal contact force with the freehand reference band,
 /// rendered device force, p_h / p_d / p_c on the normal axis, saturation shading, and with
-/// time-domain passivity on the observer and dissipated energies. 10 s rolling window repainted
-/// at 30 Hz; pause, PNG and CSV export of the visible window.
+/// time-domain passivity on the observer and dissipated energies; a "Wrench" tab (6-component
+/// contact wrench and rendered device force) and a "Loop" tab (period histogram, overruns over
+/// time). 10 s rolling window repainted at 30 Hz; the value axes autoscale to what is visible
+/// (the freehand band stays in view) unless "Hold scale" is on; pause, PNG and CSV export.
 #include <QWidget>
 #include <deque>
 
@@ -10,9 +12,15 @@
 
 class QCustomPlot;
 class QCPGraph;
+class QCheckBox;
 class QPushButton;
+class QTabWidget;
 
 namespace teleop::gui {
+
+class WrenchPlot;
+class LoopPlot;
+struct LoopSample;
 
 /// The plots widget (put in a dock by the main window).
 class PlotPanel : public QWidget {
@@ -32,6 +40,18 @@ class PlotPanel : public QWidget {
   void clear();
   /// Appends one record (cheap; decimated to 500 Hz for drawing).
   void add(const TickRecord& r);
+  /// Appends one measured loop period (the "Loop" tab).
+  void add_period(const LoopSample& s);
+  /// Holds the value axes where they are (true) or autoscales them to the visible data.
+  void set_hold_scale(bool hold);
+  bool hold_scale() const { return hold_; }
+  /// The force and position value-axis ranges as shown (lower, upper).
+  std::pair<double, double> force_range() const;
+  std::pair<double, double> position_range() const;
+  WrenchPlot* wrench() const { return wrench_; }
+  LoopPlot* loop() const { return loop_; }
+  /// The tabs: "Force & position", "Wrench", "Loop".
+  QTabWidget* tabs() const { return tabs_; }
   /// Redraws if new data arrived and not paused (driven by a 30 Hz timer).
   void refresh();
   /// Points currently held in the force graph.
@@ -67,6 +87,13 @@ class PlotPanel : public QWidget {
   bool passivity_ = false;
   double kappa_ = 1.0;
   QPushButton* pause_;
+  QCheckBox* hold_box_;
+  QTabWidget* tabs_;
+  WrenchPlot* wrench_;
+  LoopPlot* loop_;
+  bool hold_ = false;
+  double band_lo_ = -12.16, band_hi_ = -7.25;
+  void autoscale();
   std::deque<TickRecord> history_;  // last ~10 s at full rate, for CSV
   int axis_ = 2;
   V3 normal_{0, 0, 1}, point_{0, 0, 0}, device_normal_{0, 0, 1};

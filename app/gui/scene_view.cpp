@@ -3,6 +3,7 @@
 #include <QDir>
 #include <QFileInfo>
 #include <QImage>
+#include <QLabel>
 #include <QMouseEvent>
 #include <QOpenGLFramebufferObject>
 #include <QWheelEvent>
@@ -132,6 +133,14 @@ void SceneView::build_static() {
   arrow_->addChild(shape(new osg::Cylinder(osg::Vec3(0, 0, 0.4f), 0.04f, 0.8f), arrow_colour));
   arrow_->addChild(shape(new osg::Cone(osg::Vec3(0, 0, 0.8f), 0.09f, 0.2f), arrow_colour));
   arrow_->getOrCreateStateSet()->setMode(GL_NORMALIZE, osg::StateAttribute::ON);
+  arrow_->setNodeMask(0);  // no force measured yet: no arrow
+  // Halo around the tool tip, coloured by the teleop state.
+  halo_ = new osg::MatrixTransform;
+  halo_material_ = material({0.5f, 0.5f, 0.55f, 0.35f});
+  auto halo = shape(new osg::Sphere(osg::Vec3(), 0.022f), {0.5f, 0.5f, 0.55f, 0.35f});
+  halo->getOrCreateStateSet()->setAttributeAndModes(halo_material_);
+  halo_->addChild(halo);
+  make_transparent(halo_);
   // Chalk trace: one line strip per stroke.
   trace_ = new osg::Geometry;
   trace_points_ = new osg::Vec3Array;
@@ -153,6 +162,7 @@ void SceneView::build_static() {
   root_->addChild(pd_marker_);
   root_->addChild(arrow_);
   root_->addChild(ghost_);
+  root_->addChild(halo_);
 }
 
 void SceneView::set_scenario(const Scenario& sc, const QString& resource_dir) {
@@ -201,6 +211,7 @@ void SceneView::set_scenario(const Scenario& sc, const QString& resource_dir) {
     dynamic_->addChild(holder);
   }
   last_tip_ = board_point_ + board_normal_ * 0.05;
+  arrow_->setNodeMask(0);
   clear_trace();
   set_camera(CameraPreset::kFront);
 }
@@ -243,6 +254,7 @@ void SceneView::show_state(const TickRecord& r) {
   const osg::Vec3d tip = v3(r.p_ee);
   last_tip_ = tip;
   tool_->setMatrix(osg::Matrix::translate(tip));
+  halo_->setMatrix(osg::Matrix::translate(tip));
   tool_material_->setDiffuse(osg::Material::FRONT_AND_BACK, contact_colour(r.contact_state));
   tool_material_->setAmbient(osg::Material::FRONT_AND_BACK, contact_colour(r.contact_state) * 0.5f);
   ghost_->setMatrix(osg::Matrix::translate(v3(r.p_h)));
@@ -268,6 +280,32 @@ void SceneView::show_state(const TickRecord& r) {
     arrow_->setNodeMask(0);
   }
 }
+
+void SceneView::set_teleop_status(const QString& text, const QColor& colour) {
+  if (!badge_) {
+    badge_ = new QLabel(this);
+    badge_->setObjectName(QStringLiteral("teleopBadge"));
+    badge_->setAttribute(Qt::WA_TransparentForMouseEvents);
+    badge_->move(8, 8);
+  }
+  if (badge_->text() != text || badge_->property("colour").value<QColor>() != colour) {
+    badge_->setText(text);
+    badge_->setProperty("colour", colour);
+    badge_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: white; font-weight: "
+                                         "bold; font-size: 12pt; padding: 3px 8px; "
+                                         "border-radius: 4px; }")
+                              .arg(colour.name()));
+    badge_->adjustSize();
+    badge_->show();
+    const osg::Vec4 c(colour.redF(), colour.greenF(), colour.blueF(), 0.45f);
+    halo_material_->setDiffuse(osg::Material::FRONT_AND_BACK, c);
+    halo_material_->setAmbient(osg::Material::FRONT_AND_BACK, c * 0.6f);
+    halo_material_->setEmission(osg::Material::FRONT_AND_BACK, c * 0.4f);
+    update();
+  }
+}
+
+QString SceneView::badge_text() const { return badge_ ? badge_->text() : QString(); }
 
 void SceneView::set_camera(CameraPreset preset) {
   osg::Vec3d bx, by;

@@ -1,6 +1,7 @@
 #pragma once
 /// \file The 3D view of the remote scene: OpenSceneGraph rendered in a QOpenGLWidget
 /// (compatibility profile, embedded graphics window, default FBO set in every paintGL).
+#include <QColor>
 #include <QElapsedTimer>
 #include <QOpenGLFramebufferObject>
 #include <QOpenGLWidget>
@@ -16,6 +17,8 @@
 
 #include "teleop/engine/scenario.h"
 #include "teleop/engine/tick_record.h"
+
+class QLabel;
 
 namespace teleop::gui {
 
@@ -40,6 +43,13 @@ class SceneView : public QOpenGLWidget {
   void add_record(const TickRecord& r);
   /// Updates the poses and markers from the latest record (call once per GUI frame).
   void show_state(const TickRecord& r);
+  /// Shows the teleop state: a text badge in the view's corner and the colour of the halo
+  /// around the tool (grey clutched, amber aligning, green following, red stopped).
+  void set_teleop_status(const QString& text, const QColor& colour);
+  /// The badge's text (for tests).
+  QString badge_text() const;
+  /// True while the contact-force arrow is drawn (a force above 0.05 N is shown).
+  bool force_arrow_visible() const { return arrow_->getNodeMask() != 0; }
   /// Moves the camera to a preset.
   void set_camera(CameraPreset preset);
   /// Frames rendered since construction, and the mean fps over the last second.
@@ -78,6 +88,9 @@ class SceneView : public QOpenGLWidget {
   osg::ref_ptr<osg::MatrixTransform> ghost_;
   osg::ref_ptr<osg::MatrixTransform> pd_marker_;
   osg::ref_ptr<osg::MatrixTransform> arrow_;
+  osg::ref_ptr<osg::MatrixTransform> halo_;
+  osg::ref_ptr<osg::Material> halo_material_;
+  QLabel* badge_ = nullptr;
   osg::ref_ptr<osg::Geometry> trace_;
   osg::ref_ptr<osg::Vec3Array> trace_points_;
   osg::ref_ptr<osg::Material> tool_material_;

@@ -12,6 +12,7 @@
 #include "teleop/core/contact_classifier.h"
 #include "teleop/core/mapping.h"
 #include "teleop/core/passivity.h"
+#include "teleop/core/teleop_modes.h"
 #include "teleop/core/tremor_filter.h"
 #include "teleop/engine/fault_injection.h"
 #include "teleop/engine/run_writer.h"
@@ -210,6 +211,11 @@ int print_parameter_reference(const QStringList& plugin_dirs) {
               "Time-domain passivity on the feedback path: Ryu-Hannaford PO/PC or the "
               "energy-exchange TDPA (docs/network.md).",
               Passivity::param_table());
+  print_table("`teleop:`",
+              "Operator modes: motion scale, translation/rotation locks, feedback scale, "
+              "alignment gate; neutral by default, changeable at run time in the GUI "
+              "(docs/gui.md).",
+              TeleopModes::param_table());
   for (const auto* e : registry.entries()) {
     print_table("`" + std::string(to_string(e->info.kind)) + ": { plugin: " + e->info.id + " }`",
                 e->info.description + " (version " + e->info.version + ")", e->info.params);

@@ -6,6 +6,7 @@ add_executable(engine_tests
   replay_csv_test.cpp
   run_writer_test.cpp
   metrics_test.cpp
+  teleop_session_test.cpp
   fuzz_regression_test.cpp)
 target_link_libraries(engine_tests PRIVATE
   teleop_engine teleop_replay teleop_ideal_point teleop_admittance

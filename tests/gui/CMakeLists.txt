@@ -18,6 +18,9 @@ endif()
 set(CMAKE_AUTOMOC ON)
 add_executable(test_gui test_gui.cpp)
 target_link_libraries(test_gui PRIVATE teleop-gui Qt6::Test)
+# The operator's console (#22): autoscale, editor, alignment gate, run-time modes, menus.
+add_executable(test_gui_console test_gui_console.cpp)
+target_link_libraries(test_gui_console PRIVATE teleop-gui Qt6::Test)
 # Recording from the GUI and the episode timeline (issue 8); checks the file with python3-h5py.
 add_executable(test_gui_recording test_gui_recording.cpp)
 target_link_libraries(test_gui_recording PRIVATE teleop-gui Qt6::Test)
@@ -33,6 +36,10 @@ add_test(NAME gui.MainWindow
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_gui>)
 set_tests_properties(gui.MainWindow PROPERTIES TIMEOUT 180 LABELS gui
   ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-config")
+add_test(NAME gui.Console
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_gui_console>)
+set_tests_properties(gui.Console PROPERTIES LABELS gui
+  ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-console;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-console-config;TELEOP_GUI_SHOTS=${CMAKE_CURRENT_BINARY_DIR}/shots")
 execute_process(COMMAND /usr/bin/python3 -c "import h5py, numpy" RESULT_VARIABLE h5py_missing
                 OUTPUT_QUIET ERROR_QUIET)
 if(h5py_missing)

@@ -78,6 +78,10 @@ const char* event_name(std::uint32_t kind) {
       return "fault_start";
     case kEventFaultEnd:
       return "fault_end";
+    case kEventAligned:
+      return "aligned";
+    case kEventTeleopSettings:
+      return "teleop_settings";
     default:
       return link_event_name(kind) ? link_event_name(kind) : "event";
   }
@@ -107,6 +111,10 @@ const char* event_action(const SessionEventRecord& e) {
       return "command clamped";
     case kEventSaturationOn:
       return "reference saturated";
+    case kEventAligned:
+      return "following started (value: alignment angle, rad)";
+    case kEventTeleopSettings:
+      return "teleop modes changed at a tick boundary (value: motion scale)";
     case kEventLinkStale:
       return "zero force rendered, remote holds its reference";
     case kEventLinkStop:

@@ -11,6 +11,7 @@
 #include "teleop/core/contact_classifier.h"
 #include "teleop/core/mapping.h"
 #include "teleop/core/passivity.h"
+#include "teleop/core/teleop_modes.h"
 #include "teleop/core/safety_supervisor.h"
 #include "teleop/core/tremor_filter.h"
 #include "teleop/engine/fault_injection.h"
@@ -268,7 +269,7 @@ Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
   static const std::vector<std::string> kSections = {
       "name",    "description", "duration",   "rate_hz",   "seed",     "device",
       "mapping", "filter",      "controller", "feedback",  "remote",   "contact",
-      "safety",  "faults",      "metrics",    "transport", "passivity"};
+      "safety",  "faults",      "metrics",    "transport", "passivity", "teleop"};
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();
     if (std::find(kSections.begin(), kSections.end(), k) == kSections.end()) {
@@ -306,6 +307,7 @@ Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
   s.metrics = read_fixed(src, root, "metrics", metrics_param_table(), base_dir);
   s.transport = read_fixed(src, root, "transport", transport_param_table(), base_dir);
   s.passivity = read_fixed(src, root, "passivity", Passivity::param_table(), base_dir);
+  s.teleop = read_fixed(src, root, "teleop", TeleopModes::param_table(), base_dir);
   if (const auto ids = transport_ids();
       std::find(ids.begin(), ids.end(), s.transport.text("plugin")) == ids.end()) {
     std::string list;
@@ -318,6 +320,7 @@ Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
     ContactClassifier::configure(s.contact, s.rate_hz);
     SafetySupervisor::configure(s.safety, s.rate_hz);
     FaultPlan::configure(s.faults, s.rate_hz);
+    TeleopModes::configure(s.teleop, s.rate_hz);
   } catch (const ConfigError& e) {
     throw ScenarioError(src.file, 0, 0, "", e.what());
   }

@@ -88,6 +88,7 @@ std::string to_yaml(const Scenario& s) {
   out << YAML::Key << "metrics" << YAML::Value << section_node(s.metrics);
   out << YAML::Key << "transport" << YAML::Value << section_node(s.transport);
   out << YAML::Key << "passivity" << YAML::Value << section_node(s.passivity);
+  out << YAML::Key << "teleop" << YAML::Value << section_node(s.teleop);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

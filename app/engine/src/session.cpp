@@ -63,6 +63,12 @@ Session::Session(const Scenario& scenario, const BlockRegistry& registry,
   traits_ = device_->traits();
 
   mapping_p_ = StylusMapping::configure(scenario.mapping);
+  try {
+    teleop_p_ = TeleopModes::configure(scenario.teleop, scenario.rate_hz);
+  } catch (const ConfigError& ex) {
+    throw ScenarioError(scenario.source_file, 0, 0, "teleop", ex.what());
+  }
+  teleop_s_ = TeleopModes::make_state();
   filter_p_ = TremorFilter::configure(scenario.filter);
   pos_filter_s_ = TremorFilter::make_state(filter_p_);
   rot_filter_s_ = OrientationFilter::make_state(filter_p_);
@@ -216,6 +222,25 @@ void Session::reset_safety() noexcept {
   drain_safety_events();
 }
 
+void Session::set_teleop(const TeleopModes::Params& p) noexcept {
+  teleop_p_ = p;
+  TeleopModes::rebase(teleop_s_);
+  pending_events_ |= kEventTeleopSettings;
+  record_event(kEventTeleopSettings, p.motion_scale);
+}
+
+void Session::initial_record(TickRecord& out) const noexcept {
+  out = TickRecord{};
+  out.t = clock_.time(next_tick_);
+  out.tick = next_tick_;
+  out.p_ee = out.p_h = out.p_d = out.p_c = v3(remote_state_.ee.p);
+  out.q_ee = out.q_c = q4(remote_state_.ee.q);
+  out.stylus = v3(last_sample_.stylus.p);
+  out.tip_surface = v3(remote_state_.tip_surface);
+  out.joints = remote_state_.joint_positions;
+  out.joint_count = static_cast<std::uint8_t>(remote_state_.joint_count);
+}
+
 void Session::tick(TickRecord& out) noexcept {
   if (finished()) return;
   const std::int64_t k = next_tick_;
@@ -235,11 +260,22 @@ void Session::tick(TickRecord& out) noexcept {
   last_sample_ = SafetySupervisor::check_device(safety_p_, safety_s_, sample, sample_ok);  // safety
   if (!sample_ok) events |= kEventInvalidSample;
 
-  // 2. Haptic controller: 1:1 mapping and tremor filters.
-  StylusMapping::Inputs min{last_sample_.stylus, last_sample_.engaged && !link_block_,
-                            remote_state_.ee};
+  // 2. Haptic controller: operator modes (scale, locks, alignment gate; a pass-through when
+  // neutral), 1:1 mapping and tremor filters.
+  events |= pending_events_;
+  pending_events_ = 0;
+  const TeleopModes::Inputs tin{last_sample_.stylus, last_sample_.engaged && !link_block_,
+                                remote_state_.ee, mapping_p_.R_hb_to_rb};
+  TeleopModes::Outputs tout;
+  TeleopModes::step(teleop_p_, teleop_s_, tin, tout);
+  if (tout.just_aligned) {
+    events |= kEventAligned;
+    record_event(kEventAligned, teleop_s_.align_error);
+  }
+  StylusMapping::Inputs min{tout.stylus, tout.engaged, remote_state_.ee};
   StylusMapping::Outputs mout;
   StylusMapping::step(mapping_p_, mapping_s_, min, mout);
+  if (tout.hold_orientation) mout.target.q = tout.hold_q;  // aligning: rate-limited catch-up
   if (mout.just_engaged) {
     TremorFilter::reset(pos_filter_s_);
     OrientationFilter::reset(rot_filter_s_);
@@ -325,6 +361,7 @@ void Session::tick(TickRecord& out) noexcept {
     fin.R_rb_to_hb = mapping_p_.R_hb_to_rb.transpose();
     fin.device_force_limit = device_->force_limit();
     feedback_->step(fin, fout);
+    fout.force_device = TeleopModes::scale_force(teleop_p_, fout.force_device);
   }
   // Passivity sits between the feedback and the safety caps: the controller's damper is part of
   // the force the caps bound, and the observer books the force actually rendered.
@@ -360,6 +397,8 @@ void Session::tick(TickRecord& out) noexcept {
   out.q_ee = q4(remote_state_.ee.q);
   out.q_c = q4(ctrl_out_.q_c);
   out.m_ee = v3(remote_state_.sensor.torque);
+  out.teleop_phase = static_cast<std::uint8_t>(teleop_s_.phase);
+  out.align_error = teleop_s_.align_error;
   metrics_.add(out, activations);
   ++next_tick_;
 }

@@ -46,6 +46,7 @@ struct Scenario {
   ParamValues mapping, filter, contact, safety, faults, metrics;
   ParamValues transport;  ///< master <-> remote link (transport_param_table(), remote_link.h)
   ParamValues passivity;  ///< time-domain passivity on the loop (Passivity::param_table())
+  ParamValues teleop;     ///< operator modes: scale, locks, feedback scale, alignment gate
 };
 
 /// Parameter tables of the fixed (non-plugin) sections.

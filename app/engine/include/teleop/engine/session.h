@@ -15,6 +15,7 @@
 #include "teleop/core/orientation_filter.h"
 #include "teleop/core/passivity.h"
 #include "teleop/core/safety_supervisor.h"
+#include "teleop/core/teleop_modes.h"
 #include "teleop/core/tremor_filter.h"
 #include "teleop/engine/fault_injection.h"
 #include "teleop/engine/metrics.h"
@@ -93,6 +94,18 @@ class Session {
   const StylusMapping::Params& mapping_params() const noexcept { return mapping_p_; }
   const StylusMapping::State& mapping_state() const noexcept { return mapping_s_; }
 
+  /// The operator's teleop modes (the `teleop:` section, or the last set_teleop()).
+  const TeleopModes::Params& teleop_params() const noexcept { return teleop_p_; }
+  /// Clutched / aligning / following, after the last tick.
+  TeleopPhase teleop_phase() const noexcept { return teleop_s_.phase; }
+  /// Replaces the teleop modes between two ticks (motion scale, locks, feedback scale, gate):
+  /// re-anchors the scale and locks at the current pose (no jump) and logs a teleop_settings
+  /// event (value: the motion scale) on the next tick.
+  void set_teleop(const TeleopModes::Params& p) noexcept;
+  /// A record of the state before the first tick (the robot's initial pose and joints, zero
+  /// forces), for views shown before the run starts.
+  void initial_record(TickRecord& out) const noexcept;
+
   /// Events so far (at most kMaxEvents; `events_dropped()` counts the rest).
   static constexpr int kMaxEvents = 4096;
   int event_count() const noexcept { return event_count_; }
@@ -146,6 +159,9 @@ class Session {
   SafetySupervisor::State safety_s_;
   FaultPlan faults_;
   MetricsAccumulator metrics_;
+  TeleopModes::Params teleop_p_;
+  TeleopModes::State teleop_s_;
+  std::uint32_t pending_events_ = 0;  ///< event bits raised between ticks (set_teleop)
 
   DeviceSample last_sample_;
   RemoteState remote_state_;

@@ -42,10 +42,16 @@ struct TickRecord {
   double alpha = 0.0;   ///< master passivity controller: damping this tick (N s/m)
   double e_obs_remote = 0.0;   ///< tdpa remote observer, newest received (J, remote units)
   double e_diss_remote = 0.0;  ///< tdpa remote controller: cumulative withheld energy (J)
+  // Operator teleop modes (`teleop:` section, teleop_modes.h).
+  std::uint8_t teleop_phase = 0;  ///< TeleopPhase: 0 clutched, 1 aligning, 2 following
+  double align_error = 0.0;       ///< rad, the alignment angle while the gate is on
 };
 
-/// Session-level bits of TickRecord::events (above the RemoteEvent bits).
+/// Session-level bits of TickRecord::events (above the RemoteEvent bits; 14 and 15 are taken
+/// from the top of the RemoteEvent range, which uses bits 0..3).
 enum SessionEvent : std::uint32_t {
+  kEventAligned = 1u << 14,         ///< the alignment gate opened: following started
+  kEventTeleopSettings = 1u << 15,  ///< the teleop modes changed at run time (set_teleop)
   kEventSafetyStop = 1u << 16,      ///< protective stop latched (force limit or F/T fault)
   kEventEngaged = 1u << 17,         ///< teleoperation engaged this tick
   kEventSaturationOn = 1u << 18,    ///< a saturation activation started this tick

@@ -1,0 +1,92 @@
+#include "main_window_util.h"
+
+#include <cmath>
+
+#include "plot_dock.h"
+#include "teleop/core/types.h"
+
+namespace teleop::gui {
+
+const char* contact_name(std::uint8_t s) {
+  switch (static_cast<ContactState>(s)) {
+    case ContactState::kNoContact:
+      return "no contact";
+    case ContactState::kCollision:
+      return "collision";
+    case ContactState::kPenetration:
+      return "penetration";
+    case ContactState::kSaturation:
+      return "saturation";
+  }
+  return "?";
+}
+
+namespace {
+
+int axis_index(const Scenario& sc) {
+  if (sc.metrics.contains("axis")) {
+    const std::string& a = sc.metrics.get("axis").text;
+    if (a == "x") return 0;
+    if (a == "y") return 1;
+  }
+  return 2;
+}
+
+double metric_value(const Scenario& sc, const char* key, double fallback) {
+  return sc.metrics.contains(key) && !sc.metrics.get(key).numbers.empty()
+             ? sc.metrics.get(key).numbers[0]
+             : fallback;
+}
+
+V3 vec_or(const ParamValues& p, const char* a, const char* b, V3 fallback) {
+  for (const char* key : {a, b}) {
+    if (p.contains(key) && p.get(key).numbers.size() == 3) {
+      const auto& n = p.get(key).numbers;
+      return {n[0], n[1], n[2]};
+    }
+  }
+  return fallback;
+}
+
+}  // namespace
+
+// Configures the plots from the scenario: board normal/point in R_b, the normal in the device
+// frame (R_Hb->Rb transposed), the metrics axis and the freehand figures.
+void configure_plots(PlotPanel* plots, const Scenario& sc) {
+  V3 n = vec_or(sc.remote.values, "board.normal", "wall.normal", {0, 0, 1});
+  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (len > 0) n = {n[0] / len, n[1] / len, n[2] / len};
+  const V3 point = vec_or(sc.remote.values, "board.point", "wall.point", {0, 0, 0});
+  V3 nd = n;
+  if (sc.mapping.contains("rotation") && sc.mapping.get("rotation").numbers.size() == 9) {
+    const auto& r = sc.mapping.get("rotation").numbers;  // rows of R_Hb->Rb
+    for (int c = 0; c < 3; ++c) nd[c] = r[c] * n[0] + r[3 + c] * n[1] + r[6 + c] * n[2];
+  }
+  plots->configure(axis_index(sc), n, point, nd, metric_value(sc, "human_mean_N", -7.25),
+                   metric_value(sc, "human_peak_N", -12.16));
+  const bool passivity = sc.passivity.contains("mode") && sc.passivity.text("mode") != "off";
+  plots->set_passivity(passivity, passivity ? sc.passivity.scalar("power_scale") : 1.0);
+}
+
+ParamValues teleop_values(const TeleopModes::Params& p) {
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  ParamValues v = ParamValues::defaults(TeleopModes::param_table());
+  const auto num = [](double x) { return ParamValue{ParamType::kScalar, {x}, {}}; };
+  const auto flag = [](bool b) { return ParamValue{ParamType::kBool, {b ? 1.0 : 0.0}, {}}; };
+  v.set("motion_scale", num(p.motion_scale));
+  v.set("lock_translation", flag(p.lock_translation));
+  v.set("lock_rotation", flag(p.lock_rotation));
+  v.set("feedback_scale", num(p.feedback_scale));
+  v.set("max_feedback_force", num(p.max_feedback_force));
+  const auto deg = [&](double rad) { return num(std::round(rad * kDeg * 1e9) / 1e9); };
+  v.set("align_tolerance", deg(p.align_tolerance));
+  v.set("align_rate", deg(p.align_rate));
+  const Mat3 r = p.tool_rotation.toRotationMatrix();
+  ParamValue m{ParamType::kMat3, {}, {}};
+  for (int i = 0; i < 3; ++i)
+    for (int j = 0; j < 3; ++j) m.numbers.push_back(r(i, j));
+  v.set("tool_rotation", m);
+  return v;
+}
+
+}  // namespace teleop::gui
