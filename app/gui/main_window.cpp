@@ -86,7 +86,9 @@ MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainW
   connect(timeline_, &EpisodeTimeline::close_requested, this, &MainWindow::close_episode);
 
   params_ = new ParamsPanel(registry_, this);
-  auto* params_dock = new QDockWidget(tr("Plugins & parameters"), this);
+  // Not "Plugins & parameters": a dock's title is also its tab's text, where "&" is a mnemonic.
+  auto* params_dock = new QDockWidget(tr("Parameters"), this);
+  params_dock->setToolTip(tr("Plugins and their parameters"));
   params_dock_ = params_dock;
   params_dock->setObjectName(QStringLiteral("paramsDock"));
   params_dock->setWidget(params_);

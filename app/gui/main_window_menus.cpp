@@ -297,6 +297,25 @@ bool MainWindow::save_user_scenario(const QString& name) {
   }
   sc.name = name.trimmed().toStdString();
   sc.teleop = teleop_values(teleop_->params());
+  // Relative paths resolve against the scenario's folder, else the resource folder (a default
+  // such as robots/ur5e.urdf): written absolute, they still resolve from the user's folder.
+  const QDir from(QString::fromStdString(sc.base_dir)), res(resource_dir_);
+  const auto absolute = [&](ParamValues& values) {
+    for (const auto& [key, value] : values.all()) {
+      if (value.type != ParamType::kPath || value.text.empty()) continue;
+      const QString t = QString::fromStdString(value.text);
+      if (QFileInfo(t).isAbsolute()) continue;
+      ParamValue v = value;
+      const QString a = from.absoluteFilePath(t);
+      v.text = (QFileInfo::exists(a) ? a : res.absoluteFilePath(t)).toStdString();
+      values.set(key, v);
+    }
+  };
+  for (PluginSection* ps : {&sc.device, &sc.controller, &sc.feedback, &sc.remote})
+    absolute(ps->values);
+  for (ParamValues* pv : {&sc.mapping, &sc.filter, &sc.contact, &sc.safety, &sc.faults, &sc.metrics,
+                          &sc.transport, &sc.passivity, &sc.teleop})
+    absolute(*pv);
   QString base = name.trimmed();
   base.replace(QRegularExpression(QStringLiteral("[^A-Za-z0-9._-]+")), QStringLiteral("-"));
   QDir().mkpath(user_scenario_dir());

@@ -92,9 +92,8 @@ TEST(TeleopSession, RunTimeChangeIsLoggedAtTheTickBoundary) {
 
 TEST(TeleopSession, GateHoldsTheRobotUntilAligned) {
   // The tool is turned 90 degrees from the stylus: with no catch-up the robot never follows.
-  const auto held = run({"teleop.align_tolerance=5",
-                         "teleop.tool_rotation=[[0,-1,0],[1,0,0],[0,0,1]]"},
-                        3000);
+  const auto held =
+      run({"teleop.align_tolerance=5", "teleop.tool_rotation=[[0,-1,0],[1,0,0],[0,0,1]]"}, 3000);
   for (const TickRecord& r : held) {
     ASSERT_NE(r.teleop_phase, static_cast<std::uint8_t>(TeleopPhase::kFollowing));
     ASSERT_EQ(r.engaged, 0);

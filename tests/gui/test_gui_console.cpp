@@ -156,26 +156,33 @@ class ConsoleTest : public QObject {
     QVERIFY(w.open_default_scenario());
     QCOMPARE(w.size(), QSize(1280, 800));
     w.params_dock()->raise();
-    w.params()->findChild<QTabWidget*>()->setCurrentIndex(1);  // controller
-    QTest::qWait(200);
-    QTreeWidget* tree = w.params()->tree(teleop::BlockKind::kController);
-    QVERIFY(tree);
-    QCOMPARE(tree->columnCount(), 3);
-    QCOMPARE(tree->headerItem()->text(2), QStringLiteral("Unit"));
     int scalars = 0;
-    for (int i = 0; i < tree->topLevelItemCount(); ++i) {
-      QTreeWidgetItem* it = tree->topLevelItem(i);
-      QVERIFY2(!it->toolTip(0).isEmpty(), qPrintable(it->text(0)));
-      auto* edit = qobject_cast<QLineEdit*>(tree->itemWidget(it, 1));
-      if (!edit || edit->text().contains(QLatin1Char(','))) continue;
-      const int need = edit->fontMetrics().horizontalAdvance(edit->text()) + 6;
-      QVERIFY2(edit->width() >= need, qPrintable(QStringLiteral("%1 = %2: %3 px for %4 px of text")
-                                                     .arg(it->text(0), edit->text())
-                                                     .arg(edit->width())
-                                                     .arg(need)));
-      ++scalars;
+    auto* section_tabs = w.params()->findChild<QTabWidget*>();
+    const teleop::BlockKind kinds[] = {teleop::BlockKind::kDevice, teleop::BlockKind::kController,
+                                       teleop::BlockKind::kFeedback, teleop::BlockKind::kRemote};
+    for (int k = 3; k >= 0; --k) {  // ends on the device tab
+      section_tabs->setCurrentIndex(k);
+      QTest::qWait(150);
+      QTreeWidget* tree = w.params()->tree(kinds[k]);
+      QVERIFY(tree);
+      QCOMPARE(tree->columnCount(), 3);
+      QCOMPARE(tree->headerItem()->text(2), QStringLiteral("Unit"));
+      for (int i = 0; i < tree->topLevelItemCount(); ++i) {
+        QTreeWidgetItem* it = tree->topLevelItem(i);
+        QVERIFY2(!it->toolTip(0).isEmpty(), qPrintable(it->text(0)));
+        auto* edit = qobject_cast<QLineEdit*>(tree->itemWidget(it, 1));
+        if (!edit || edit->text().contains(QLatin1Char(','))) continue;
+        const int need = edit->fontMetrics().horizontalAdvance(edit->text()) + 6;
+        QVERIFY2(edit->width() >= need,
+                 qPrintable(QStringLiteral("%1 = %2: %3 px for %4 px of text")
+                                .arg(it->text(0), edit->text())
+                                .arg(edit->width())
+                                .arg(need)));
+        ++scalars;
+      }
     }
-    QVERIFY(scalars > 3);
+    QVERIFY2(scalars > 10, qPrintable(QString::number(scalars)));
+    section_tabs->setCurrentIndex(1);  // the controller, where the bad value goes
     const QString key = QStringLiteral("controller.stiffness");
     QVERIFY(w.params()->inline_error(key).isEmpty());
     QVERIFY(w.params()->set_value_text(key, QStringLiteral("-5, 500, 500")));
@@ -285,8 +292,8 @@ class ConsoleTest : public QObject {
     save_shot(w, QStringLiteral("B-before-start"));
   }
 
-  // The View menu shows "Plugins & parameters" (not "Plugins _parameters"); every shortcut is
-  // in the shortcuts dialog; a saved scenario appears in the Scenario menu and loads.
+  // The View menu and the dock tabs show "Parameters" (not "Plugins _parameters"); every shortcut
+  // is in the shortcuts dialog; a saved scenario appears in the Scenario menu and loads.
   void menus_shortcuts_and_my_scenarios() {
     MainWindow w({});
     QVERIFY(w.open_default_scenario());
@@ -294,10 +301,14 @@ class ConsoleTest : public QObject {
     for (QAction* m : w.menuBar()->actions()) {
       if (m->text() != QStringLiteral("&View")) continue;
       for (QAction* a : m->menu()->actions())
-        if (a->text().startsWith(QStringLiteral("Plugins"))) dock_action = a;
+        if (a->text().contains(QStringLiteral("arameters"))) dock_action = a;
     }
     QVERIFY(dock_action);
-    QCOMPARE(dock_action->text(), QStringLiteral("Plugins && parameters"));
+    QCOMPARE(dock_action->text(), QStringLiteral("Parameters"));
+    for (QDockWidget* d : w.findChildren<QDockWidget*>()) {  // no title is taken as a mnemonic
+      QVERIFY2(!d->windowTitle().contains(QLatin1Char('&')), qPrintable(d->windowTitle()));
+      QCOMPARE(d->toggleViewAction()->text(), d->windowTitle());
+    }
     const QString keys = w.shortcuts_text();
     for (const char* k : {"Space", "Ctrl+R", "Ctrl+T", "Ctrl+L", "F1", "Ctrl+S"})
       QVERIFY2(keys.contains(QLatin1String(k)), k);
