@@ -115,7 +115,7 @@ MainWindow::MainWindow(const QStringList& plugin_dirs, QWidget* parent) : QMainW
                                  .arg(p.feedback_scale, 0, 'g', 3),
                              5000);
   });
-  resizeDocks({params_dock, plot_dock}, {340, 460}, Qt::Horizontal);
+  resizeDocks({params_dock, plot_dock}, {380, 420}, Qt::Horizontal);
 
   // Device dock: the panel a device plugin provides (hidden when it provides none).
   device_stack_ = new QStackedWidget(this);

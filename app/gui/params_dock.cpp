@@ -241,9 +241,10 @@ void ParamsPanel::rebuild(Section& s, const std::string& plugin, const ParamValu
           v = {type, {}, l->text().toStdString()};
           return true;
         };
-        ed.write = [l](const ParamValue& v) {
+        ed.write = [l, type](const ParamValue& v) {
           l->setText(QString::fromStdString(v.text));
-          l->setCursorPosition(0);
+          // A path shows its end (the file name); the tooltip has the parameter's description.
+          l->setCursorPosition(type == ParamType::kPath ? l->text().size() : 0);
         };
       }
       ed.set_text = [l](const QString& t) {

@@ -8,6 +8,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
 #include <QFile>
@@ -163,6 +164,7 @@ class ConsoleTest : public QObject {
     for (int k = 3; k >= 0; --k) {  // ends on the device tab
       section_tabs->setCurrentIndex(k);
       QTest::qWait(150);
+      save_shot(w, QStringLiteral("parameters-%1").arg(QLatin1String(teleop::to_string(kinds[k]))));
       QTreeWidget* tree = w.params()->tree(kinds[k]);
       QVERIFY(tree);
       QCOMPARE(tree->columnCount(), 3);
@@ -193,7 +195,7 @@ class ConsoleTest : public QObject {
                  w.last_error().contains(QStringLiteral("outside the range")),
              qPrintable(w.last_error()));
     save_shot(w, QStringLiteral("parameter-editor"));
-    QVERIFY(w.params()->set_value_text(key, QStringLiteral("abc")));
+    QVERIFY(w.params()->set_value_text(key, QStringLiteral("abc, 1, 2")));
     QVERIFY(w.params()->inline_error(key).contains(QStringLiteral("not a number")));
     QVERIFY(w.params()->set_value_text(key, QStringLiteral("600, 600, 600")));
     QVERIFY(w.params()->inline_error(key).isEmpty());
