@@ -51,7 +51,7 @@ void LoopRunner::step() { push({Cmd::kStep, nullptr}); }
 void LoopRunner::set_teleop(const TeleopModes::Params& p) { push({Cmd::kTeleop, nullptr, p}); }
 
 void LoopRunner::publish(const TickRecord& r) {
-  if (!ring_.push(r)) dropped_.fetch_add(1, std::memory_order_relaxed);
+  if (!ring_->push(r)) dropped_.fetch_add(1, std::memory_order_relaxed);
   sim_time_.store(r.t, std::memory_order_relaxed);
   ticks_.store(r.tick + 1, std::memory_order_relaxed);
 }
@@ -163,7 +163,7 @@ void LoopRunner::thread_main() {
       ls.period_us = static_cast<float>(
           std::chrono::duration<double, std::micro>(now - last_tick_time).count());
       ls.overrun = pacer_->overruns() > last_overruns ? 1 : 0;
-      periods_.push(ls);  // dropped when the GUI is behind: statistics only
+      periods_->push(ls);  // dropped when the GUI is behind: statistics only
     }
     last_tick_time = now;
     last_overruns = pacer_->overruns();

@@ -50,9 +50,9 @@ class LoopRunner {
   void set_teleop(const TeleopModes::Params& p);
 
   /// The published records (GUI thread pops).
-  TickRing& ring() { return ring_; }
+  TickRing& ring() { return *ring_; }
   /// The measured loop periods (GUI thread pops).
-  LoopRing& periods() { return periods_; }
+  LoopRing& periods() { return *periods_; }
 
   // Statistics, written by the loop, read by anyone.
   bool running() const { return running_.load(); }
@@ -86,8 +86,9 @@ class LoopRunner {
   std::deque<Command> queue_;
   std::atomic<bool> has_cmd_{false};
   std::thread thread_;
-  TickRing ring_;
-  LoopRing periods_;
+  // On the heap: the rings are ~8 MB, more than a thread's stack (a LoopRunner on the stack).
+  std::unique_ptr<TickRing> ring_ = std::make_unique<TickRing>();
+  std::unique_ptr<LoopRing> periods_ = std::make_unique<LoopRing>();
 
   // Loop-thread-only state.
   std::unique_ptr<Session> session_;

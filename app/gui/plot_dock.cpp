@@ -125,6 +125,10 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
                              "device force, positions on the normal, saturation shading"));
   tabs_->setTabToolTip(1, tr("Contact wrench (force and torque, end-effector frame) and the force "
                              "rendered on the device"));
+  connect(tabs_, &QTabWidget::currentChanged, this, [this] {  // a tab shows what it missed
+    dirty_ = true;
+    refresh();
+  });
   tabs_->setTabToolTip(2, tr("Loop period histogram and overruns over time"));
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);

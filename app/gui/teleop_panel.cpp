@@ -153,6 +153,12 @@ void TeleopPanel::set_scenario(const Scenario& sc) {
 }
 
 void TeleopPanel::show_status(const TeleopStatus& s, const TickRecord& r, bool have) {
+  if (state_->text() == s.text && state_->property("colour").value<QColor>() == s.colour &&
+      have == shown_have_ && r.teleop_phase == shown_phase_)
+    return;  // 60 Hz: only repaint on a change (a style sheet re-polishes the widget)
+  shown_have_ = have;
+  shown_phase_ = r.teleop_phase;
+  state_->setProperty("colour", s.colour);
   state_->setText(s.text);
   state_->setStyleSheet(QStringLiteral("QLabel { background: %1; color: white; font-size: 14pt; "
                                        "font-weight: bold; border-radius: 4px; }")

@@ -59,6 +59,8 @@ class TeleopPanel : public QWidget {
 
   TeleopModes::Params params_;
   bool writing_ = false;
+  bool shown_have_ = false;
+  std::uint8_t shown_phase_ = 255;
   QLabel* state_ = nullptr;
   QLabel* detail_ = nullptr;
   QDoubleSpinBox* scale_ = nullptr;
