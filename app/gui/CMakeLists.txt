@@ -19,7 +19,7 @@ endif()
 set(CMAKE_AUTOMOC ON)
 add_library(teleop-gui SHARED
   gui_main.cpp main_window.cpp main_window_menus.cpp main_window_episodes.cpp main_window_util.cpp
-  loop_runner.cpp plot_dock.cpp wrench_plot.cpp loop_plot.cpp params_dock.cpp teleop_panel.cpp
+  loop_runner.cpp plot_dock.cpp plot_style.cpp wrench_plot.cpp loop_plot.cpp params_dock.cpp teleop_panel.cpp
   scene_view.cpp urdf_model.cpp recording_control.cpp episode_timeline.cpp safety_status.cpp)
 target_include_directories(teleop-gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(teleop-gui PUBLIC

@@ -14,6 +14,7 @@
 
 #include "loop_plot.h"
 #include "loop_runner.h"
+#include "plot_style.h"
 #include "wrench_plot.h"
 
 namespace teleop::gui {
@@ -40,18 +41,7 @@ QCPGraph* shading(QCustomPlot* p) {
   return g;
 }
 
-void style_plot(QCustomPlot* p, const QString& ylabel) {
-  p->yAxis->setLabel(ylabel);
-  p->xAxis->setLabel(QStringLiteral("t (s)"));
-  p->legend->setVisible(true);
-  p->legend->setFont(QFont(p->font().family(), 8));
-  p->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignLeft);
-  p->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-  p->axisRect()->setRangeZoom(Qt::Vertical | Qt::Horizontal);
-  p->setNoAntialiasingOnDrag(true);
-  p->setNotAntialiasedElements(QCP::aePlottables);
-  p->setMinimumHeight(150);
-}
+void style_plot(QCustomPlot* p, const QString& ylabel) { style_time_plot(p, ylabel, 150); }
 }  // namespace
 
 PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
@@ -71,7 +61,6 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   energy_ = new QCustomPlot(this);
   energy_->setObjectName(QStringLiteral("energyPlot"));
   style_plot(energy_, QStringLiteral("energy (J)"));
-  energy_->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignTop | Qt::AlignLeft);
   e_obs_ = line(energy_, QStringLiteral("E_obs master (>= 0: passive)"), QColor(20, 90, 200));
   e_diss_ = line(energy_, QStringLiteral("E_diss master PC"), QColor(200, 40, 40));
   e_obs_remote_ = line(energy_, QStringLiteral("E_obs remote / kappa (tdpa)"), QColor(20, 140, 60));
@@ -182,8 +171,8 @@ void PlotPanel::configure(int axis, const V3& normal, const V3& point, const V3&
   point_ = point;
   device_normal_ = device_normal;
   const char* n = axis_ == 0 ? "x" : axis_ == 1 ? "y" : "z";
-  f_contact_->setName(QStringLiteral("contact f_ee %1 (board normal)").arg(QLatin1String(n)));
-  f_device_->setName(QStringLiteral("rendered f_h along the normal"));
+  f_contact_->setName(QStringLiteral("contact f_ee %1 (normal)").arg(QLatin1String(n)));
+  f_device_->setName(QStringLiteral("rendered f_h (normal)"));
   p_h_->setName(QStringLiteral("p_h"));
   p_d_->setName(QStringLiteral("p_d"));
   p_c_->setName(QStringLiteral("p_c"));

@@ -5,6 +5,8 @@
 #include <QVBoxLayout>
 #include <algorithm>
 
+#include "plot_style.h"
+
 namespace teleop::gui {
 
 namespace {
@@ -12,14 +14,7 @@ const QColor kAxisColours[3] = {QColor(200, 40, 40), QColor(30, 150, 60), QColor
 
 QCustomPlot* make_plot(QWidget* parent, const QString& ylabel, QCPGraph* g[3], const char* symbol) {
   auto* p = new QCustomPlot(parent);
-  p->yAxis->setLabel(ylabel);
-  p->xAxis->setLabel(QStringLiteral("t (s)"));
-  p->legend->setVisible(true);
-  p->legend->setFont(QFont(p->font().family(), 8));
-  p->axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignLeft);
-  p->setInteractions(QCP::iRangeDrag | QCP::iRangeZoom);
-  p->setNotAntialiasedElements(QCP::aePlottables);
-  p->setMinimumHeight(110);
+  style_time_plot(p, ylabel, 110);
   const char* axes[3] = {"x", "y", "z"};
   for (int i = 0; i < 3; ++i) {
     g[i] = p->addGraph();
