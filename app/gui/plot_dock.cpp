@@ -21,6 +21,8 @@ namespace teleop::gui {
 
 namespace {
 constexpr double kWindow = 10.0;  // s
+// Distance-from-board axis with nothing to show yet (m): a few centimetres around the board.
+constexpr double kEmptyPositionRange = 0.02;
 
 QCPGraph* line(QCustomPlot* p, const QString& name, const QColor& c, QCPAxis* y = nullptr) {
   QCPGraph* g = p->addGraph(p->xAxis, y ? y : p->yAxis);
@@ -68,6 +70,7 @@ PlotPanel::PlotPanel(QWidget* parent) : QWidget(parent) {
   force_->yAxis->setRange(-16, 4);
   force_->xAxis->setRange(0, kWindow);
   pos_->xAxis->setRange(0, kWindow);
+  pos_->yAxis->setRange(-kEmptyPositionRange, kEmptyPositionRange);
 
   pause_ = new QPushButton(tr("Pause plots"), this);
   pause_->setToolTip(tr("Freeze the plots (the run continues)"));
@@ -277,6 +280,8 @@ void PlotPanel::autoscale() {
   if (any) {
     const double pad = std::max(1e-3, 0.1 * pr.size());
     pos_->yAxis->setRange(pr.lower - pad, pr.upper + pad);
+  } else {
+    pos_->yAxis->setRange(-kEmptyPositionRange, kEmptyPositionRange);
   }
 }
 
