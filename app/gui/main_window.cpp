@@ -250,8 +250,8 @@ bool MainWindow::open_scenario(const QString& path, const QStringList& sets) {
   banner_->hide();
   have_last_ = false;
   last_tick_ = -1;
-  configure_plots(plots_, sc);
-  scene_->set_scenario(sc, resource_dir_);
+  configure_plots(plots_, sc, registry_);
+  scene_->set_scenario(sc, registry_, resource_dir_);
   scene_->show_state(initial_);  // the scenario's initial pose, no force, before Start
   params_->set_scenario(sc);
   teleop_->set_scenario(sc);
@@ -362,7 +362,7 @@ bool MainWindow::apply_parameters() {
   stop_recording(QStringLiteral("parameters changed"));
   runner_->reconfigure(std::move(session));
   scenario_ = sc;
-  if (remote_changed) scene_->set_scenario(sc, resource_dir_);
+  if (remote_changed) scene_->set_scenario(sc, registry_, resource_dir_);
   update_device_panel(sc);
   last_error_.clear();
   params_->show_status(

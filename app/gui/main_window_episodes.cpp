@@ -120,8 +120,8 @@ bool MainWindow::open_episode(const QString& path) {
   }
   pause();
   stop_recording(QStringLiteral("episode opened"));
-  scene_->set_scenario(sc, resource_dir_);
-  configure_plots(plots_, sc);
+  scene_->set_scenario(sc, registry_, resource_dir_);
+  configure_plots(plots_, sc, registry_);
   timeline_->open(std::move(ep));
   timeline_bar_->show();
   setWindowTitle(tr("%1 — episode %2 — Teleop Console")
@@ -137,8 +137,8 @@ void MainWindow::close_episode() {
   timeline_bar_->hide();
   plots_->clear();
   if (has_scenario_) {
-    scene_->set_scenario(scenario_, resource_dir_);
-    configure_plots(plots_, scenario_);
+    scene_->set_scenario(scenario_, registry_, resource_dir_);
+    configure_plots(plots_, scenario_, registry_);
     if (have_last_) scene_->show_state(last_);
     setWindowTitle(tr("%1 — Teleop Console").arg(QString::fromStdString(scenario_.name)));
   }

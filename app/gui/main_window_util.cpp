@@ -4,6 +4,7 @@
 
 #include "plot_dock.h"
 #include "teleop/core/types.h"
+#include "teleop/engine/remote_query.h"
 
 namespace teleop::gui {
 
@@ -38,25 +39,14 @@ double metric_value(const Scenario& sc, const char* key, double fallback) {
              : fallback;
 }
 
-V3 vec_or(const ParamValues& p, const char* a, const char* b, V3 fallback) {
-  for (const char* key : {a, b}) {
-    if (p.contains(key) && p.get(key).numbers.size() == 3) {
-      const auto& n = p.get(key).numbers;
-      return {n[0], n[1], n[2]};
-    }
-  }
-  return fallback;
-}
-
 }  // namespace
 
 // Configures the plots from the scenario: board normal/point in R_b, the normal in the device
 // frame (R_Hb->Rb transposed), the metrics axis and the freehand figures.
-void configure_plots(PlotPanel* plots, const Scenario& sc) {
-  V3 n = vec_or(sc.remote.values, "board.normal", "wall.normal", {0, 0, 1});
-  const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-  if (len > 0) n = {n[0] / len, n[1] / len, n[2] / len};
-  const V3 point = vec_or(sc.remote.values, "board.point", "wall.point", {0, 0, 0});
+void configure_plots(PlotPanel* plots, const Scenario& sc, const BlockRegistry& registry) {
+  const SurfacePlane surface = remote_surface(sc, registry).value_or(SurfacePlane{});
+  const V3 n = {surface.normal.x(), surface.normal.y(), surface.normal.z()};
+  const V3 point = {surface.point.x(), surface.point.y(), surface.point.z()};
   V3 nd = n;
   if (sc.mapping.contains("rotation") && sc.mapping.get("rotation").numbers.size() == 9) {
     const auto& r = sc.mapping.get("rotation").numbers;  // rows of R_Hb->Rb

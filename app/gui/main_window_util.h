@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "teleop/core/teleop_modes.h"
+#include "teleop/engine/registry.h"
 #include "teleop/engine/scenario.h"
 
 namespace teleop::gui {
@@ -14,7 +15,7 @@ class PlotPanel;
 const char* contact_name(std::uint8_t contact_state);
 /// Configures the plots from the scenario: board normal/point in R_b, the normal in the device
 /// frame (R_Hb->Rb transposed), the metrics axis and the freehand figures.
-void configure_plots(PlotPanel* plots, const Scenario& sc);
+void configure_plots(PlotPanel* plots, const Scenario& sc, const BlockRegistry& registry);
 /// The `teleop:` section values of `p` (angles back in degrees), e.g. to save a scenario.
 ParamValues teleop_values(const TeleopModes::Params& p);
 

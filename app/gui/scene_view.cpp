@@ -19,6 +19,7 @@
 #include <osgGA/TrackballManipulator>
 
 #include "teleop/core/types.h"
+#include "teleop/engine/remote_query.h"
 #include "urdf_model.h"
 
 namespace teleop::gui {
@@ -56,17 +57,6 @@ void make_transparent(osg::Node* n) {
 }
 
 osg::Vec3d v3(const V3& v) { return {v[0], v[1], v[2]}; }
-
-osg::Vec3d vec_param(const ParamValues& p, const std::string& a, const std::string& b,
-                     osg::Vec3d fallback) {
-  for (const std::string& key : {a, b}) {
-    if (p.contains(key) && p.get(key).numbers.size() == 3) {
-      const auto& n = p.get(key).numbers;
-      return {n[0], n[1], n[2]};
-    }
-  }
-  return fallback;
-}
 
 // Board axes: z = normal, y = base z projected on the board ("up"), x = y × z.
 void board_axes(const osg::Vec3d& n, osg::Vec3d& x, osg::Vec3d& y) {
@@ -165,14 +155,14 @@ void SceneView::build_static() {
   root_->addChild(halo_);
 }
 
-void SceneView::set_scenario(const Scenario& sc, const QString& resource_dir) {
+void SceneView::set_scenario(const Scenario& sc, const BlockRegistry& registry,
+                             const QString& resource_dir) {
   dynamic_->removeChildren(0, dynamic_->getNumChildren());
   arm_.reset();
   load_error_.clear();
-  const ParamValues& rp = sc.remote.values;
-  board_point_ = vec_param(rp, "board.point", "wall.point", {0, 0, 0});
-  board_normal_ = vec_param(rp, "board.normal", "wall.normal", {0, 0, 1});
-  board_normal_.normalize();
+  const SurfacePlane surface = remote_surface(sc, registry).value_or(SurfacePlane{});
+  board_point_ = osg::Vec3d(surface.point.x(), surface.point.y(), surface.point.z());
+  board_normal_ = osg::Vec3d(surface.normal.x(), surface.normal.y(), surface.normal.z());
   osg::Vec3d bx, by;
   board_axes(board_normal_, bx, by);
   osg::Matrix m(bx.x(), bx.y(), bx.z(), 0, by.x(), by.y(), by.z(), 0, board_normal_.x(),
@@ -186,8 +176,8 @@ void SceneView::set_scenario(const Scenario& sc, const QString& resource_dir) {
                          {0.45f, 0.3f, 0.15f, 1.f}));  // frame
 
   // The arm, when the remote has a URDF.
-  if (rp.contains("urdf") || sc.remote.plugin == "simbody_arm") {
-    QString urdf = rp.contains("urdf") ? QString::fromStdString(rp.get("urdf").text) : QString();
+  if (const auto robot = remote_robot_description(sc, registry)) {
+    QString urdf = QString::fromStdString(*robot);
     if (urdf.isEmpty()) urdf = QDir(resource_dir).filePath(QStringLiteral("robots/ur5e.urdf"));
     if (QFileInfo(urdf).isRelative()) {
       const QString a = QDir(QString::fromStdString(sc.base_dir)).filePath(urdf);

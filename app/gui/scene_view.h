@@ -15,6 +15,7 @@
 #include <osgViewer/Viewer>
 #include <vector>
 
+#include "teleop/engine/registry.h"
 #include "teleop/engine/scenario.h"
 #include "teleop/engine/tick_record.h"
 
@@ -35,8 +36,10 @@ class SceneView : public QOpenGLWidget {
   explicit SceneView(QWidget* parent = nullptr);
   ~SceneView() override;
 
-  /// Rebuilds the scene for `scenario` (board plane, arm or point tool) and clears the trace.
-  void set_scenario(const Scenario& scenario, const QString& resource_dir);
+  /// Rebuilds the scene for `scenario` (board plane, arm or point tool) and clears the trace; what
+  /// to draw comes from the remote's capabilities in `registry` (surface, robot description).
+  void set_scenario(const Scenario& scenario, const BlockRegistry& registry,
+                    const QString& resource_dir);
   /// Clears the chalk trace.
   void clear_trace();
   /// Adds a record: trace point when in contact. Cheap; call for every drained record.

@@ -41,7 +41,8 @@ QString materialize_default(const QString& dir, const QString& name) {
     if (!QFile::copy(embedded.filePath(name), target)) {
       throw std::runtime_error(("cannot write " + target).toStdString());
     }
-    QFile::setPermissions(target, QFile::ReadOwner | QFile::WriteOwner | QFile::ReadGroup | QFile::ReadOther);
+    QFile::setPermissions(
+        target, QFile::ReadOwner | QFile::WriteOwner | QFile::ReadGroup | QFile::ReadOther);
   }
   return QDir(dir).filePath(name + ".yaml");
 }
@@ -155,14 +156,17 @@ void print_table(const std::string& title, const std::string& intro, const Param
     if (s.element_count() > 0) {
       def.clear();
       for (size_t i = 0; i < s.default_numbers.size(); ++i) {
-        def += (i ? ", " : "") + (s.type == ParamType::kBool ? std::string(s.default_numbers[i] ? "true" : "false")
-                                                            : format_double(s.default_numbers[i]));
+        def += (i ? ", " : "") + (s.type == ParamType::kBool
+                                      ? std::string(s.default_numbers[i] ? "true" : "false")
+                                      : format_double(s.default_numbers[i]));
       }
       if (s.type == ParamType::kMat3) {
         def.clear();
         for (int r = 0; r < 3; ++r) {
           def += r ? ", [" : "[";
-          for (int c = 0; c < 3; ++c) def += (c ? ", " : "") + format_double(s.default_numbers[static_cast<size_t>(3 * r + c)]);
+          for (int c = 0; c < 3; ++c)
+            def +=
+                (c ? ", " : "") + format_double(s.default_numbers[static_cast<size_t>(3 * r + c)]);
           def += "]";
         }
       }
@@ -171,11 +175,12 @@ void print_table(const std::string& title, const std::string& intro, const Param
     std::string range;
     if (!s.choices.empty()) {
       for (const auto& c : s.choices) range += (range.empty() ? "" : ", ") + c;
-    } else if (s.element_count() > 0 && s.type != ParamType::kBool && (s.min > -1e299 || s.max < 1e299)) {
+    } else if (s.element_count() > 0 && s.type != ParamType::kBool &&
+               (s.min > -1e299 || s.max < 1e299)) {
       range = format_double(s.min) + " .. " + format_double(s.max);
     }
-    std::printf("| `%s` | %s | %s | %s | %s | %s |\n", s.name.c_str(), to_string(s.type), s.unit.c_str(),
-                def.c_str(), range.c_str(), s.description.c_str());
+    std::printf("| `%s` | %s | %s | %s | %s | %s |\n", s.name.c_str(), to_string(s.type),
+                s.unit.c_str(), def.c_str(), range.c_str(), s.description.c_str());
   }
 }
 }  // namespace
@@ -190,7 +195,8 @@ int print_parameter_reference(const QStringList& plugin_dirs) {
               TremorFilter::param_table());
   print_table("`contact:`", "Contact-state classification.", ContactClassifier::param_table());
   print_table("`safety:`", "Safety supervisor limits (docs/safety.md).", safety_param_table());
-  print_table("`faults:`", "Fault injection for tests (docs/safety.md); every fault is off by default.",
+  print_table("`faults:`",
+              "Fault injection for tests (docs/safety.md); every fault is off by default.",
               faults_param_table());
   print_table("`metrics:`", "Reference figures for MD and delta-f_max.", metrics_param_table());
   print_table("`transport:`",
@@ -223,7 +229,8 @@ int run_headless(const HeadlessOptions& opt) {
     for (const QString& s : opt.sets) sets.push_back(s.toStdString());
 
     QString out_dir = opt.out_dir;
-    QString scenario_path = host::resolve_scenario(opt.scenario);  // bare name: user, then installed
+    QString scenario_path =
+        host::resolve_scenario(opt.scenario);  // bare name: user, then installed
     if (scenario_path.isEmpty()) {
       const QString name = default_scenario_name(&registry);
       if (out_dir.isEmpty()) out_dir = QStringLiteral("results/") + name;
@@ -270,14 +277,14 @@ int run_headless(const HeadlessOptions& opt) {
     const MetricsSummary m = session.metrics().summary();
     if (!opt.quiet) {
       const double sim = static_cast<double>(session.ticks_done()) / scenario.rate_hz;
-      std::printf("scenario   %s\noutcome    %s\nsimulated  %.3f s in %.3f s wall (%.0fx real time)\n"
-                  "force      mean %.2f N, peak %.2f N (board normal, in contact)\n"
-                  "paper      MD %.2f N, delta f_max %.2f N; %d saturation activation(s)\n"
-                  "results    %s\n",
-                  scenario.name.c_str(), to_string(session.outcome()), sim, wall,
-                  wall > 0 ? sim / wall : 0.0, m.mean_force_N, m.peak_force_N, m.md_N,
-                  m.delta_fmax_N, m.saturation_activations,
-                  qPrintable(QFileInfo(out_dir).absoluteFilePath()));
+      std::printf(
+          "scenario   %s\noutcome    %s\nsimulated  %.3f s in %.3f s wall (%.0fx real time)\n"
+          "force      mean %.2f N, peak %.2f N (board normal, in contact)\n"
+          "paper      MD %.2f N, delta f_max %.2f N; %d saturation activation(s)\n"
+          "results    %s\n",
+          scenario.name.c_str(), to_string(session.outcome()), sim, wall,
+          wall > 0 ? sim / wall : 0.0, m.mean_force_N, m.peak_force_N, m.md_N, m.delta_fmax_N,
+          m.saturation_activations, qPrintable(QFileInfo(out_dir).absoluteFilePath()));
       const LinkStats ls = session.link().stats();
       if (std::string(session.link().name()) != "local" ||
           ls.to_remote_lost + ls.to_master_lost > 0)

@@ -16,10 +16,10 @@ namespace teleop::app {
 
 /// Options of a headless run (from the command line).
 struct HeadlessOptions {
-  QString scenario;          ///< scenario file; empty: the embedded default scenario
-  QString out_dir;           ///< output directory; empty: results/<scenario name>
-  QStringList sets;          ///< "key.path=value" overrides, in order
-  QStringList plugin_dirs;   ///< extra plugin folders (--plugin-path)
+  QString scenario;         ///< scenario file; empty: the embedded default scenario
+  QString out_dir;          ///< output directory; empty: results/<scenario name>
+  QStringList sets;         ///< "key.path=value" overrides, in order
+  QStringList plugin_dirs;  ///< extra plugin folders (--plugin-path)
   bool quiet = false;
   QString record;         ///< --record: HDF5 episode to write (empty: none)
   QString record_rate;    ///< --record-rate (Hz) of the ACT datasets; empty: 50

@@ -163,9 +163,10 @@ int main(int argc, char** argv) {
   const auto& [scenario, seed, duration, set, plugin_path, out, quiet, record] = run;
   cli.addOption(headless);
   run.add_to(cli);
-  cli.addOptions({list, params, batch, scenarios, trials, jobs, shard, claims, sweep, sweep_zip,
-                  slurm, slurm_opt, slurm_shards, slurm_dry_run, no_report, keep_logs, merge,
-                  record_rate, replay_device, export_csv});
+  cli.addOptions({list,      params,    batch,        scenarios,     trials,
+                  jobs,      shard,     claims,       sweep,         sweep_zip,
+                  slurm,     slurm_opt, slurm_shards, slurm_dry_run, no_report,
+                  keep_logs, merge,     record_rate,  replay_device, export_csv});
   const teleop::host::GuiOptions gui;  // listed in --help, refused below
   gui.add_to(cli);
   if (!cli.parse(QCoreApplication::arguments())) {

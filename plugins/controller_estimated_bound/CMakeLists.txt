@@ -14,4 +14,4 @@ teleop_add_plugin(controller_estimated_bound
   LIBRARY teleop_estimated_bound
   INFO_HEADER teleop/estimated_bound/controller.h
   INFO_FUNCTION teleop::estimated_bound::block_info
-  SOURCES plugin.cpp)
+  FACTORY teleop::estimated_bound::make_controller)

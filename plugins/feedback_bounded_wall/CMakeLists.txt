@@ -9,4 +9,4 @@ teleop_add_plugin(feedback_bounded_wall
   LIBRARY teleop_feedback_bounded_wall
   INFO_HEADER teleop/bounded_wall/bounded_wall.h
   INFO_FUNCTION teleop::bounded_wall::block_info
-  SOURCES plugin.cpp)
+  FACTORY teleop::bounded_wall::make_feedback)

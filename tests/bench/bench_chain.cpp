@@ -1,5 +1,6 @@
 // Per-tick cost of the paper's control chain and of a whole session tick.
-//   build/default/bin/bench_chain --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+//   build/default/bin/bench_chain --benchmark_repetitions=10
+//   --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -34,7 +35,8 @@ void BM_ControlChain(benchmark::State& state) {
   std::unique_ptr<Feedback> feedback =
       kVirtual ? virtual_spring_damper::make_feedback(
                      ParamValues::defaults(virtual_spring_damper::block_info().params), ctx)
-               : measured_cosh::make_feedback(ParamValues::defaults(measured_cosh::block_info().params), ctx);
+               : measured_cosh::make_feedback(
+                     ParamValues::defaults(measured_cosh::block_info().params), ctx);
   const Pose start{Vec3(0, 0, 0.02), Quat(Eigen::AngleAxisd(M_PI, Vec3::UnitX()))};
   auto map_s = StylusMapping::make_state(start);
   controller->reset(start);
@@ -45,7 +47,8 @@ void BM_ControlChain(benchmark::State& state) {
   for (auto _ : state) {
     const double t = 1e-3 * static_cast<double>(i++ % 20000);
     DeviceSample s;
-    s.stylus.p = Vec3(0.03 * std::sin(t), 0.02 * std::cos(t), -0.03 * (0.5 + 0.5 * std::sin(3 * t)));
+    s.stylus.p =
+        Vec3(0.03 * std::sin(t), 0.02 * std::cos(t), -0.03 * (0.5 + 0.5 * std::sin(3 * t)));
     s.stylus.q = Quat(Eigen::AngleAxisd(0.02 * std::sin(t), Vec3::UnitX()));
     StylusMapping::Outputs mo;
     StylusMapping::step(map_p, map_s, {s.stylus, true, start}, mo);

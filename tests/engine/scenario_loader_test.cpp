@@ -85,7 +85,8 @@ TEST(ScenarioLoader, OutOfRangeValuesAreRejected) {
 TEST(ScenarioLoader, UnknownPluginsListTheAvailableOnes) {
   const std::string msg = error_of("feedback: { plugin: virtual_spring }\n");
   EXPECT_NE(msg.find("feedback.plugin"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("available: measured_cosh, none, virtual_spring_damper"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("available: measured_cosh, none, virtual_spring_damper"), std::string::npos)
+      << msg;
 }
 
 TEST(ScenarioLoader, ImproperRotationIsRejected) {
@@ -112,7 +113,8 @@ TEST(ScenarioLoader, BadOverridesNameTheCommandLine) {
 }
 
 TEST(ScenarioLoader, ResolvedYamlRoundTrips) {
-  const Scenario a = load_scenario(kDemo, {"controller.mass=[1.1, 2.2, 3.3]"}, test::builtin_registry());
+  const Scenario a =
+      load_scenario(kDemo, {"controller.mass=[1.1, 2.2, 3.3]"}, test::builtin_registry());
   const std::string y = to_yaml(a);
   const Scenario b = load_text(y);
   EXPECT_EQ(to_yaml(b), y);
@@ -134,7 +136,8 @@ TEST(ScenarioLoader, MissingFileIsAClearError) {
     load_scenario("/nonexistent/scenario.yaml", {}, test::builtin_registry());
     FAIL();
   } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("/nonexistent/scenario.yaml: cannot open"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scenario.yaml: cannot open"),
+              std::string::npos);
   }
 }
 

@@ -211,7 +211,7 @@ class GuiTest : public QObject {
     teleop::BlockRegistry registry;
     host.load_all(teleop::host::PluginHost::search_path({}), registry);
     int checked = 0;
-    for (const QString& file : w.scenario_files()) {  // opening one rebuilds the menu
+    for (const QString& file : w.scenario_files()) {             // opening one rebuilds the menu
       if (needs_unbuilt_plugin(host, registry, file)) continue;  // touch-C without OpenHaptics
       QVERIFY2(w.open_scenario(file), qPrintable(w.last_error()));
       teleop::Scenario edited;

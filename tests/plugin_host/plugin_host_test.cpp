@@ -1,3 +1,5 @@
+#include "teleop/host/plugin_host.h"
+
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
@@ -6,7 +8,6 @@
 
 #include "teleop/engine/scenario.h"
 #include "teleop/engine/session.h"
-#include "teleop/host/plugin_host.h"
 
 namespace teleop::host {
 namespace {
@@ -44,12 +45,19 @@ TEST(PluginHost, LoadsEveryShippedPlugin) {
 TEST(PluginHost, ReportsWhyEachBrokenPluginFailedAndCarriesOn) {
   PluginHost host;
   BlockRegistry reg;
-  host.load_all({QStringLiteral(TELEOP_FIXTURE_PLUGIN_DIR), QStringLiteral(TELEOP_TEST_PLUGIN_DIR)}, reg);
+  host.load_all({QStringLiteral(TELEOP_FIXTURE_PLUGIN_DIR), QStringLiteral(TELEOP_TEST_PLUGIN_DIR)},
+                reg);
   auto recs = by_file(host);
-  auto reason = [&](const char* file) { return recs.at(QString::fromLatin1(file)).error.toStdString(); };
+  auto reason = [&](const char* file) {
+    return recs.at(QString::fromLatin1(file)).error.toStdString();
+  };
   EXPECT_NE(reason("fixture_no_metadata.so").find("no Teleop Console metadata"), std::string::npos);
-  EXPECT_NE(reason("fixture_wrong_iid.so").find("interface id 'org.teleop-console.ControllerPlugin/0'"), std::string::npos);
-  EXPECT_NE(reason("fixture_api_mismatch.so").find("API version mismatch: plugin built for block API 99"), std::string::npos);
+  EXPECT_NE(
+      reason("fixture_wrong_iid.so").find("interface id 'org.teleop-console.ControllerPlugin/0'"),
+      std::string::npos);
+  EXPECT_NE(
+      reason("fixture_api_mismatch.so").find("API version mismatch: plugin built for block API 99"),
+      std::string::npos);
   EXPECT_NE(reason("fixture_bad_kind.so").find("'kind' must be"), std::string::npos);
   EXPECT_NE(reason("fixture_not_a_plugin.so").find("not a Qt plugin"), std::string::npos);
   EXPECT_NE(reason("fixture_missing_symbol.so").find("cannot load"), std::string::npos);
@@ -64,14 +72,15 @@ TEST(PluginHost, ConfigureErrorsReachTheUserWithThePluginsReason) {
   BlockRegistry reg;
   host.load_all({QStringLiteral(TELEOP_TEST_PLUGIN_DIR)}, reg);
   host.load_file(QStringLiteral(TELEOP_FIXTURE_PLUGIN_DIR "/fixture_configure_error.so"), reg);
-  const std::string yaml =
-      "device: { plugin: replay, file: " TELEOP_SOURCE_STYLUS " }\ncontroller: { plugin: fixture_refuses }\n";
+  const std::string yaml = "device: { plugin: replay, file: " TELEOP_SOURCE_STYLUS
+                           " }\ncontroller: { plugin: fixture_refuses }\n";
   const Scenario sc = load_scenario_text(yaml, "s.yaml", "/", {}, reg);
   try {
     Session s(sc, reg);
     FAIL();
   } catch (const ScenarioError& e) {
-    EXPECT_NE(std::string(e.what()).find("fixture_refuses' rejected its parameters: gain: this fixture always refuses"),
+    EXPECT_NE(std::string(e.what()).find(
+                  "fixture_refuses' rejected its parameters: gain: this fixture always refuses"),
               std::string::npos)
         << e.what();
   }
@@ -83,8 +92,10 @@ TEST(PluginHost, SearchPathNeverIncludesTheCurrentDirectory) {
   const QStringList path = PluginHost::search_path({});
   qunsetenv("TELEOP_PLUGIN_PATH");
   EXPECT_FALSE(path.contains(QFileInfo(cwd).canonicalFilePath()) &&
-               QFileInfo(cwd).canonicalFilePath() != QFileInfo(TELEOP_TEST_PLUGIN_DIR).canonicalFilePath());
-  EXPECT_TRUE(path.contains(QFileInfo(QStringLiteral(TELEOP_FIXTURE_PLUGIN_DIR)).canonicalFilePath()));
+               QFileInfo(cwd).canonicalFilePath() !=
+                   QFileInfo(TELEOP_TEST_PLUGIN_DIR).canonicalFilePath());
+  EXPECT_TRUE(
+      path.contains(QFileInfo(QStringLiteral(TELEOP_FIXTURE_PLUGIN_DIR)).canonicalFilePath()));
   EXPECT_EQ(path.first(), QFileInfo(QStringLiteral(TELEOP_TEST_PLUGIN_DIR)).canonicalFilePath());
 }
 

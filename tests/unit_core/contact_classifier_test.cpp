@@ -1,12 +1,13 @@
-#include <gtest/gtest.h>
-
 #include "teleop/core/contact_classifier.h"
+
+#include <gtest/gtest.h>
 
 namespace teleop {
 namespace {
 
 ContactClassifier::Params params() {
-  return ContactClassifier::configure(ParamValues::defaults(ContactClassifier::param_table()), 1000);
+  return ContactClassifier::configure(ParamValues::defaults(ContactClassifier::param_table()),
+                                      1000);
 }
 
 TEST(ContactClassifier, WalksThroughThePapersFourStates) {

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "teleop/core/mapping.h"
+
+#include <gtest/gtest.h>
 
 namespace teleop {
 namespace {

@@ -1,9 +1,10 @@
+#include "teleop/core/orientation_filter.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 
 #include "alloc_guard.h"
-#include "teleop/core/orientation_filter.h"
 
 namespace teleop {
 namespace {
@@ -24,7 +25,8 @@ double cost(const Quat& q, const std::vector<Quat>& qs) {
 Quat random_near(std::mt19937& rng, const Quat& centre, double spread) {
   std::normal_distribution<double> g(0.0, spread);
   const Vec3 w(g(rng), g(rng), g(rng));
-  return (centre * Quat(Eigen::AngleAxisd(w.norm(), w.norm() > 0 ? Vec3(w.normalized()) : Vec3::UnitX())))
+  return (centre *
+          Quat(Eigen::AngleAxisd(w.norm(), w.norm() > 0 ? Vec3(w.normalized()) : Vec3::UnitX())))
       .normalized();
 }
 
@@ -100,7 +102,8 @@ TEST(OrientationFilter, StepDoesNotAllocate) {
   const auto p = params(50);
   auto s = OrientationFilter::make_state(p);
   test::AllocGuard guard;
-  for (int i = 0; i < 1000; ++i) OrientationFilter::step(p, s, Quat(Eigen::AngleAxisd(0.001 * i, Vec3::UnitZ())));
+  for (int i = 0; i < 1000; ++i)
+    OrientationFilter::step(p, s, Quat(Eigen::AngleAxisd(0.001 * i, Vec3::UnitZ())));
   EXPECT_EQ(guard.count(), 0u);
 }
 

@@ -1,6 +1,6 @@
-#include <gtest/gtest.h>
-
 #include "teleop/core/param.h"
+
+#include <gtest/gtest.h>
 
 namespace teleop {
 namespace {

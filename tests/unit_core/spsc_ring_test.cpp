@@ -1,8 +1,8 @@
+#include "teleop/core/spsc_ring.h"
+
 #include <gtest/gtest.h>
 
 #include <thread>
-
-#include "teleop/core/spsc_ring.h"
 
 namespace teleop {
 namespace {

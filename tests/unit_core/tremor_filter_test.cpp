@@ -1,10 +1,11 @@
+#include "teleop/core/tremor_filter.h"
+
 #include <gtest/gtest.h>
 
 #include <deque>
 #include <random>
 
 #include "alloc_guard.h"
-#include "teleop/core/tremor_filter.h"
 
 namespace teleop {
 namespace {
@@ -52,7 +53,8 @@ TEST(TremorFilter, RunningSumDoesNotDriftOverHours) {
   double worst = 0.0;
   for (long i = 0; i < 10'000'000; ++i) {
     const double t = i * 1e-3;
-    const Vec3 x(0.5 * std::sin(0.7 * t) + 0.3, 0.2 * std::cos(1.3 * t) - 1.1, 0.05 * std::sin(9 * t));
+    const Vec3 x(0.5 * std::sin(0.7 * t) + 0.3, 0.2 * std::cos(1.3 * t) - 1.1,
+                 0.05 * std::sin(9 * t));
     hist[static_cast<size_t>(i % n)] = x;
     const Vec3 got = TremorFilter::step(p, s, x);
     if (i % 99991 == 0 || i > 10'000'000 - 5) {  // compare with an exact window sum now and then
@@ -64,7 +66,8 @@ TEST(TremorFilter, RunningSumDoesNotDriftOverHours) {
         sy += h.y();
         sz += h.z();
       }
-      const Vec3 exact(static_cast<double>(sx / m), static_cast<double>(sy / m), static_cast<double>(sz / m));
+      const Vec3 exact(static_cast<double>(sx / m), static_cast<double>(sy / m),
+                       static_cast<double>(sz / m));
       worst = std::max(worst, (got - exact).cwiseAbs().maxCoeff());
     }
   }

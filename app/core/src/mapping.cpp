@@ -15,8 +15,9 @@ StylusMapping::Params StylusMapping::configure(const ParamValues& values) {
   p.R_hb_to_rb = values.mat3("rotation");
   const double ortho = (p.R_hb_to_rb * p.R_hb_to_rb.transpose() - Mat3::Identity()).norm();
   if (ortho > 1e-6 || std::abs(p.R_hb_to_rb.determinant() - 1.0) > 1e-6) {
-    throw ConfigError("mapping.rotation: expected a proper rotation matrix (orthonormal rows, "
-                      "determinant +1)");
+    throw ConfigError(
+        "mapping.rotation: expected a proper rotation matrix (orthonormal rows, "
+        "determinant +1)");
   }
   return p;
 }

@@ -9,23 +9,34 @@ namespace teleop {
 
 const char* to_string(ContactState s) noexcept {
   switch (s) {
-    case ContactState::kNoContact: return "no_contact";
-    case ContactState::kCollision: return "collision";
-    case ContactState::kPenetration: return "penetration";
-    case ContactState::kSaturation: return "saturation";
+    case ContactState::kNoContact:
+      return "no_contact";
+    case ContactState::kCollision:
+      return "collision";
+    case ContactState::kPenetration:
+      return "penetration";
+    case ContactState::kSaturation:
+      return "saturation";
   }
   return "?";
 }
 
 const char* to_string(ParamType t) noexcept {
   switch (t) {
-    case ParamType::kScalar: return "scalar";
-    case ParamType::kInt: return "int";
-    case ParamType::kBool: return "bool";
-    case ParamType::kVec3: return "vec3";
-    case ParamType::kMat3: return "mat3";
-    case ParamType::kString: return "string";
-    case ParamType::kPath: return "path";
+    case ParamType::kScalar:
+      return "scalar";
+    case ParamType::kInt:
+      return "int";
+    case ParamType::kBool:
+      return "bool";
+    case ParamType::kVec3:
+      return "vec3";
+    case ParamType::kMat3:
+      return "mat3";
+    case ParamType::kString:
+      return "string";
+    case ParamType::kPath:
+      return "path";
   }
   return "?";
 }
@@ -40,17 +51,21 @@ ParamType param_type_from_string(const std::string& name) {
 
 const char* to_string(BlockKind k) noexcept {
   switch (k) {
-    case BlockKind::kDevice: return "device";
-    case BlockKind::kController: return "controller";
-    case BlockKind::kFeedback: return "feedback";
-    case BlockKind::kRemote: return "remote";
+    case BlockKind::kDevice:
+      return "device";
+    case BlockKind::kController:
+      return "controller";
+    case BlockKind::kFeedback:
+      return "feedback";
+    case BlockKind::kRemote:
+      return "remote";
   }
   return "?";
 }
 
 BlockKind block_kind_from_string(const std::string& s) {
-  for (BlockKind k : {BlockKind::kDevice, BlockKind::kController, BlockKind::kFeedback,
-                      BlockKind::kRemote}) {
+  for (BlockKind k :
+       {BlockKind::kDevice, BlockKind::kController, BlockKind::kFeedback, BlockKind::kRemote}) {
     if (s == to_string(k)) return k;
   }
   throw std::invalid_argument("unknown block kind '" + s + "'");

@@ -17,7 +17,8 @@ Mat4 unpack(const std::array<std::int64_t, 10>& sum, int count) noexcept {
   Mat4 m;
   const double inv = 1.0 / (OrientationFilter::kScale * count);
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) m(r, c) = static_cast<double>(sum[static_cast<size_t>(kIdx[r][c])]) * inv;
+    for (int c = 0; c < 4; ++c)
+      m(r, c) = static_cast<double>(sum[static_cast<size_t>(kIdx[r][c])]) * inv;
   return m;
 }
 

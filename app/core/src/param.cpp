@@ -10,11 +10,15 @@ int ParamSpec::element_count() const noexcept {
   switch (type) {
     case ParamType::kScalar:
     case ParamType::kInt:
-    case ParamType::kBool: return 1;
-    case ParamType::kVec3: return 3;
-    case ParamType::kMat3: return 9;
+    case ParamType::kBool:
+      return 1;
+    case ParamType::kVec3:
+      return 3;
+    case ParamType::kMat3:
+      return 9;
     case ParamType::kString:
-    case ParamType::kPath: return 0;
+    case ParamType::kPath:
+      return 0;
   }
   return 0;
 }
@@ -48,7 +52,9 @@ const ParamValue& typed(const ParamValues& v, const std::string& name, int count
 }
 }  // namespace
 
-double ParamValues::scalar(const std::string& name) const { return typed(*this, name, 1).numbers[0]; }
+double ParamValues::scalar(const std::string& name) const {
+  return typed(*this, name, 1).numbers[0];
+}
 
 long long ParamValues::integer(const std::string& name) const {
   return static_cast<long long>(std::llround(typed(*this, name, 1).numbers[0]));
@@ -133,8 +139,8 @@ std::string check_value(const ParamSpec& spec, const ParamValue& v) {
     if (!std::isfinite(x)) return "expected a finite number";
     if (spec.type == ParamType::kBool) continue;
     if (x < spec.min || x > spec.max) {
-      return "value " + fmt(x) + " is outside the range [" + fmt(spec.min) + ", " +
-             fmt(spec.max) + "]" + (spec.unit.empty() ? "" : " " + spec.unit);
+      return "value " + fmt(x) + " is outside the range [" + fmt(spec.min) + ", " + fmt(spec.max) +
+             "]" + (spec.unit.empty() ? "" : " " + spec.unit);
     }
     if (spec.type == ParamType::kInt && x != std::round(x)) return "expected an integer";
   }
@@ -211,24 +217,26 @@ ParamSpec scalar_param(std::string name, std::string unit, double def, double mi
   return s;
 }
 
-ParamSpec int_param(std::string name, std::string unit, long long def, long long min,
-                    long long max, std::string description) {
-  ParamSpec s = scalar_param(std::move(name), std::move(unit), static_cast<double>(def),
-                             static_cast<double>(min), static_cast<double>(max),
-                             std::move(description));
+ParamSpec int_param(std::string name, std::string unit, long long def, long long min, long long max,
+                    std::string description) {
+  ParamSpec s =
+      scalar_param(std::move(name), std::move(unit), static_cast<double>(def),
+                   static_cast<double>(min), static_cast<double>(max), std::move(description));
   s.type = ParamType::kInt;
   return s;
 }
 
 ParamSpec bool_param(std::string name, bool def, std::string description) {
-  ParamSpec s = scalar_param(std::move(name), "", def ? 1.0 : 0.0, 0.0, 1.0, std::move(description));
+  ParamSpec s =
+      scalar_param(std::move(name), "", def ? 1.0 : 0.0, 0.0, 1.0, std::move(description));
   s.type = ParamType::kBool;
   return s;
 }
 
 ParamSpec vec3_param(std::string name, std::string unit, Vec3 def, double min, double max,
                      std::string description) {
-  ParamSpec s = scalar_param(std::move(name), std::move(unit), 0.0, min, max, std::move(description));
+  ParamSpec s =
+      scalar_param(std::move(name), std::move(unit), 0.0, min, max, std::move(description));
   s.type = ParamType::kVec3;
   s.default_numbers = {def.x(), def.y(), def.z()};
   return s;
@@ -236,7 +244,8 @@ ParamSpec vec3_param(std::string name, std::string unit, Vec3 def, double min, d
 
 ParamSpec mat3_param(std::string name, std::string unit, const Mat3& def, double min, double max,
                      std::string description) {
-  ParamSpec s = scalar_param(std::move(name), std::move(unit), 0.0, min, max, std::move(description));
+  ParamSpec s =
+      scalar_param(std::move(name), std::move(unit), 0.0, min, max, std::move(description));
   s.type = ParamType::kMat3;
   s.default_numbers.clear();
   for (int r = 0; r < 3; ++r)

@@ -31,11 +31,12 @@ std::optional<SurfacePlane> remote_surface(const Scenario& sc, const BlockRegist
   return s;
 }
 
-std::string remote_robot_description(const Scenario& sc, const BlockRegistry& registry) {
+std::optional<std::string> remote_robot_description(const Scenario& sc,
+                                                    const BlockRegistry& registry) {
   const BlockRegistry::Entry* e = remote_entry(sc, registry);
-  if (e == nullptr) return {};
+  if (e == nullptr) return std::nullopt;
   const std::string key = capability_of(e->info, capability::kRobotDescription);
-  if (key.empty()) return {};
+  if (key.empty()) return std::nullopt;
   return sc.remote.values.contains(key) ? sc.remote.values.get(key).text : std::string();
 }
 

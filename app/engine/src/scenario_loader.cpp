@@ -11,8 +11,8 @@
 #include "teleop/core/contact_classifier.h"
 #include "teleop/core/mapping.h"
 #include "teleop/core/passivity.h"
-#include "teleop/core/teleop_modes.h"
 #include "teleop/core/safety_supervisor.h"
+#include "teleop/core/teleop_modes.h"
 #include "teleop/core/tremor_filter.h"
 #include "teleop/engine/fault_injection.h"
 #include "teleop/engine/remote_link.h"
@@ -144,7 +144,8 @@ ParamValue parse_value(const Source& src, const ParamSpec& spec, const YAML::Nod
     case ParamType::kMat3: {
       if (!n.IsSequence() || n.size() != 3) expect("3 rows of 3 numbers");
       for (const auto& row : n) {
-        if (!row.IsSequence() || row.size() != 3) fail(src, row, key, "expected a row of 3 numbers");
+        if (!row.IsSequence() || row.size() != 3)
+          fail(src, row, key, "expected a row of 3 numbers");
         for (const auto& e : row) {
           double x = 0;
           if (!parse_number(e, x)) fail(src, e, key, "expected a number, got " + node_kind(e));
@@ -191,7 +192,8 @@ void read_section(const Source& src, const YAML::Node& map, const ParamTable& ta
     std::vector<std::string> candidates = here;
     if (prefix.empty()) candidates.insert(candidates.end(), reserved.begin(), reserved.end());
     const std::string near = closest_match(k, candidates);
-    if (!near.empty()) msg += "; did you mean '" + near + "'?";
+    if (!near.empty())
+      msg += "; did you mean '" + near + "'?";
     else if (!here.empty()) {
       std::string list;
       for (const auto& h : here) list += (list.empty() ? "" : ", ") + h;
@@ -217,10 +219,12 @@ PluginSection read_plugin(const Source& src, const YAML::Node& root, const char*
   PluginSection out;
   const YAML::Node n = child(root, section);
   const bool present = n.IsDefined() && !n.IsNull();
-  if (present && !n.IsMap()) fail(src, n, section, "expected a map with a 'plugin' key, got " + node_kind(n));
+  if (present && !n.IsMap())
+    fail(src, n, section, "expected a map with a 'plugin' key, got " + node_kind(n));
   const YAML::Node id = present ? child(n, "plugin") : YAML::Node(YAML::NodeType::Undefined);
   const bool has_id = id.IsDefined() && !id.IsNull();
-  if (has_id && !id.IsScalar()) fail(src, id, std::string(section) + ".plugin", "expected a plugin id");
+  if (has_id && !id.IsScalar())
+    fail(src, id, std::string(section) + ".plugin", "expected a plugin id");
   out.plugin = has_id ? id.Scalar() : default_id;
   const BlockRegistry::Entry* e = reg.find(kind, out.plugin);
   if (!e) {
@@ -267,8 +271,8 @@ Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
                const BlockRegistry& reg) {
   if (!root.IsMap()) fail(src, root, "", "expected a map of scenario sections");
   static const std::vector<std::string> kSections = {
-      "name",    "description", "duration",   "rate_hz",   "seed",     "device",
-      "mapping", "filter",      "controller", "feedback",  "remote",   "contact",
+      "name",    "description", "duration",   "rate_hz",   "seed",      "device",
+      "mapping", "filter",      "controller", "feedback",  "remote",    "contact",
       "safety",  "faults",      "metrics",    "transport", "passivity", "teleop"};
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();

@@ -19,10 +19,13 @@ namespace {
 YAML::Node value_node(const ParamValue& v) {
   switch (v.type) {
     case ParamType::kString:
-    case ParamType::kPath: return YAML::Node(v.text);
-    case ParamType::kBool: return YAML::Node(v.numbers.at(0) != 0.0);
+    case ParamType::kPath:
+      return YAML::Node(v.text);
+    case ParamType::kBool:
+      return YAML::Node(v.numbers.at(0) != 0.0);
     case ParamType::kInt:
-    case ParamType::kScalar: return YAML::Node(format_double(v.numbers.at(0)));
+    case ParamType::kScalar:
+      return YAML::Node(format_double(v.numbers.at(0)));
     case ParamType::kVec3: {
       YAML::Node seq(YAML::NodeType::Sequence);
       for (double x : v.numbers) seq.push_back(format_double(x));
@@ -33,7 +36,8 @@ YAML::Node value_node(const ParamValue& v) {
       YAML::Node rows(YAML::NodeType::Sequence);
       for (int r = 0; r < 3; ++r) {
         YAML::Node row(YAML::NodeType::Sequence);
-        for (int c = 0; c < 3; ++c) row.push_back(format_double(v.numbers.at(static_cast<size_t>(3 * r + c))));
+        for (int c = 0; c < 3; ++c)
+          row.push_back(format_double(v.numbers.at(static_cast<size_t>(3 * r + c))));
         row.SetStyle(YAML::EmitterStyle::Flow);
         rows.push_back(row);
       }
@@ -80,7 +84,8 @@ std::string to_yaml(const Scenario& s) {
   out << YAML::Key << "filter" << YAML::Value << section_node(s.filter);
   out << YAML::Key << "controller" << YAML::Value
       << section_node(s.controller.values, s.controller.plugin);
-  out << YAML::Key << "feedback" << YAML::Value << section_node(s.feedback.values, s.feedback.plugin);
+  out << YAML::Key << "feedback" << YAML::Value
+      << section_node(s.feedback.values, s.feedback.plugin);
   out << YAML::Key << "remote" << YAML::Value << section_node(s.remote.values, s.remote.plugin);
   out << YAML::Key << "contact" << YAML::Value << section_node(s.contact);
   out << YAML::Key << "safety" << YAML::Value << section_node(s.safety);

@@ -1,6 +1,5 @@
 #include "teleop/admittance/controller.h"
 
-
 namespace teleop::admittance {
 
 namespace {

@@ -103,7 +103,8 @@ void EstimatedBoundController::step(const ControllerInputs& in, ControllerOutput
   if (contact_ticks_ >= kContactTicks) estimator_.update({axis_.x, u, w, pressing});
   if (pressing < 0.5 * estimator_.params().contact_force) {  // free space where it predicts contact
     const SurfaceEstimator::Estimate free = estimator_.at(u, w);
-    if (free.has_surface && axis_.x > free.rest + kContradiction) estimator_.contradict(axis_.x, u, w);
+    if (free.has_surface && axis_.x > free.rest + kContradiction)
+      estimator_.contradict(axis_.x, u, w);
   }
   // The governor's measured force: fast attack, slow release (10 ms), so its anchor ignores
   // sensor noise but never lags a rising force.

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-
 namespace teleop::measured_cosh {
 
 namespace {

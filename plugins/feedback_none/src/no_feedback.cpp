@@ -1,6 +1,5 @@
 #include "teleop/no_feedback/no_feedback.h"
 
-
 namespace teleop::no_feedback {
 
 BlockInfo block_info() {

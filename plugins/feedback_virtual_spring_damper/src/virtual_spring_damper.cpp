@@ -1,6 +1,5 @@
 #include "teleop/virtual_spring_damper/virtual_spring_damper.h"
 
-
 namespace teleop::virtual_spring_damper {
 
 BlockInfo block_info() {
@@ -21,8 +20,7 @@ BlockInfo block_info() {
 }
 
 std::unique_ptr<Feedback> make_feedback(const ParamValues& values, const BlockContext&) {
-  const ParamValues v =
-      resolve_params("virtual_spring_damper", block_info().params, values);
+  const ParamValues v = resolve_params("virtual_spring_damper", block_info().params, values);
   VirtualSpringDamperFeedback::Params p;
   p.stiffness = v.vec3("stiffness");
   p.damping = v.vec3("damping");

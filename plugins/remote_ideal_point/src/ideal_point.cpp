@@ -122,8 +122,9 @@ BlockInfo block_info() {
   info.params = {
       vec3_param("initial_position", "m", Vec3(0, 0, 0.02), -10, 10,
                  "tool tip position at start, robot base frame"),
-      vec3_param("initial_rpy", "rad", Vec3(M_PI, 0, 0), -7, 7,
-                 "tool orientation at start as roll-pitch-yaw (default: tool z axis pointing down)"),
+      vec3_param(
+          "initial_rpy", "rad", Vec3(M_PI, 0, 0), -7, 7,
+          "tool orientation at start as roll-pitch-yaw (default: tool z axis pointing down)"),
       vec3_param("wall.point", "m", Vec3::Zero(), -10, 10, "a point on the wall surface"),
       vec3_param("wall.normal", "", Vec3(0, 0, 1), -1, 1, "outward wall normal (normalised)"),
       scalar_param("wall.stiffness", "N/m", 2.0e4, 0.0, 1e9, "wall stiffness Ke"),

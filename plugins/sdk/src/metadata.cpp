@@ -2,18 +2,21 @@
 
 #include <QJsonArray>
 
-#include "teleop/sdk/plugin.h"
-
 #include "teleop/core/param.h"
+#include "teleop/sdk/plugin.h"
 
 namespace teleop::sdk {
 
 QString expected_iid(BlockKind kind) {
   switch (kind) {
-    case BlockKind::kDevice: return QStringLiteral(TELEOP_DEVICE_PLUGIN_IID);
-    case BlockKind::kController: return QStringLiteral(TELEOP_CONTROLLER_PLUGIN_IID);
-    case BlockKind::kFeedback: return QStringLiteral(TELEOP_FEEDBACK_PLUGIN_IID);
-    case BlockKind::kRemote: return QStringLiteral(TELEOP_REMOTE_PLUGIN_IID);
+    case BlockKind::kDevice:
+      return QStringLiteral(TELEOP_DEVICE_PLUGIN_IID);
+    case BlockKind::kController:
+      return QStringLiteral(TELEOP_CONTROLLER_PLUGIN_IID);
+    case BlockKind::kFeedback:
+      return QStringLiteral(TELEOP_FEEDBACK_PLUGIN_IID);
+    case BlockKind::kRemote:
+      return QStringLiteral(TELEOP_REMOTE_PLUGIN_IID);
   }
   return {};
 }
@@ -29,8 +32,8 @@ QJsonArray numbers_to_json(const std::vector<double>& v) {
 QString required_string(const QJsonObject& o, const char* key, const QString& where) {
   const QJsonValue v = o.value(QLatin1String(key));
   if (!v.isString()) {
-    throw ConfigError((where + ": metadata key '" + key + "' is missing or not a string")
-                          .toStdString());
+    throw ConfigError(
+        (where + ": metadata key '" + key + "' is missing or not a string").toStdString());
   }
   return v.toString();
 }
@@ -84,8 +87,8 @@ BlockInfo block_info_from_json(const QJsonObject& meta, int* api) {
   try {
     info.kind = block_kind_from_string(required_string(meta, "kind", here).toStdString());
   } catch (const std::invalid_argument&) {
-    throw ConfigError((here + ": 'kind' must be device, controller, feedback or remote")
-                          .toStdString());
+    throw ConfigError(
+        (here + ": 'kind' must be device, controller, feedback or remote").toStdString());
   }
   info.version = required_string(meta, "version", here).toStdString();
   info.description = meta.value("description").toString().toStdString();
@@ -96,8 +99,8 @@ BlockInfo block_info_from_json(const QJsonObject& meta, int* api) {
   if (api) *api = api_v.toInt();
   const QJsonValue params_v = meta.value("parameters");
   if (!params_v.isArray()) {
-    throw ConfigError((here + ": metadata key 'parameters' is missing or not an array")
-                          .toStdString());
+    throw ConfigError(
+        (here + ": metadata key 'parameters' is missing or not an array").toStdString());
   }
   for (const QJsonValue& pv : params_v.toArray()) {
     const QJsonObject p = pv.toObject();
@@ -106,16 +109,17 @@ BlockInfo block_info_from_json(const QJsonObject& meta, int* api) {
     try {
       s.type = param_type_from_string(required_string(p, "type", here).toStdString());
     } catch (const std::invalid_argument&) {
-      throw ConfigError((here + ": parameter '" + QString::fromStdString(s.name) +
-                         "' has an unknown type")
-                            .toStdString());
+      throw ConfigError(
+          (here + ": parameter '" + QString::fromStdString(s.name) + "' has an unknown type")
+              .toStdString());
     }
     s.unit = p.value("unit").toString().toStdString();
     s.min = p.value("min").toDouble(-1e300);
     s.max = p.value("max").toDouble(1e300);
     s.description = p.value("description").toString().toStdString();
     if (s.element_count() > 0) {
-      for (const QJsonValue& d : p.value("default").toArray()) s.default_numbers.push_back(d.toDouble());
+      for (const QJsonValue& d : p.value("default").toArray())
+        s.default_numbers.push_back(d.toDouble());
       if (static_cast<int>(s.default_numbers.size()) != s.element_count()) {
         throw ConfigError((here + ": parameter '" + QString::fromStdString(s.name) +
                            "' has a default of the wrong size")
@@ -124,7 +128,8 @@ BlockInfo block_info_from_json(const QJsonObject& meta, int* api) {
     } else {
       s.default_text = p.value("default").toString().toStdString();
     }
-    for (const QJsonValue& c : p.value("choices").toArray()) s.choices.push_back(c.toString().toStdString());
+    for (const QJsonValue& c : p.value("choices").toArray())
+      s.choices.push_back(c.toString().toStdString());
     info.params.push_back(std::move(s));
   }
   const QJsonValue caps_v = meta.value("capabilities");

@@ -36,8 +36,8 @@ struct SceneConfig {
   SensorParams sensor;
   IkParams ik;
   ServoParams servo;
-  double dt = 1e-3;                 ///< control period (s)
-  ChalkParams chalk;                ///< the chalk stick: when it breaks
+  double dt = 1e-3;   ///< control period (s)
+  ChalkParams chalk;  ///< the chalk stick: when it breaks
   std::uint64_t seed = 1;
   IntegratorKind integrator = IntegratorKind::kSemiExplicitEuler;
   double accuracy = 1e-3;            ///< for error-controlled integrators

@@ -25,15 +25,15 @@ class StylusMapping {
   };
   /// Inputs of one tick.
   struct Inputs {
-    Pose stylus;         ///< T_He^Hb
+    Pose stylus;  ///< T_He^Hb
     bool engaged = false;
-    Pose robot_now;      ///< measured end-effector pose, used only on the engage edge
+    Pose robot_now;  ///< measured end-effector pose, used only on the engage edge
   };
   /// Outputs of one tick.
   struct Outputs {
-    Pose target;               ///< mapped end-effector pose in R_b (held while disengaged)
+    Pose target;  ///< mapped end-effector pose in R_b (held while disengaged)
     bool engaged = false;
-    bool just_engaged = false; ///< true on the tick teleoperation engaged
+    bool just_engaged = false;  ///< true on the tick teleoperation engaged
   };
 
   /// The parameter table of the `mapping:` scenario section.

@@ -29,11 +29,11 @@ ParamType param_type_from_string(const std::string& name);
 
 /// Declaration of one parameter.
 struct ParamSpec {
-  std::string name;         ///< dotted key inside the block's section, e.g. "saturation.threshold"
+  std::string name;  ///< dotted key inside the block's section, e.g. "saturation.threshold"
   ParamType type = ParamType::kScalar;
-  std::string unit;         ///< SI unit ("N/m", "kg", "") shown in the GUI and docs
-  double min = -1e300;      ///< inclusive lower bound of every numeric element
-  double max = 1e300;       ///< inclusive upper bound of every numeric element
+  std::string unit;                     ///< SI unit ("N/m", "kg", "") shown in the GUI and docs
+  double min = -1e300;                  ///< inclusive lower bound of every numeric element
+  double max = 1e300;                   ///< inclusive upper bound of every numeric element
   std::vector<double> default_numbers;  ///< default for numeric/bool types (1, 3 or 9 numbers)
   std::string default_text;             ///< default for string/path types
   std::string description;              ///< one sentence, used for tooltips and docs

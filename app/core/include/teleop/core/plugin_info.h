@@ -22,11 +22,12 @@ BlockKind block_kind_from_string(const std::string& s);
 /// Version of the block interfaces in blocks.h. Bump on any change to them; plugins built
 /// against another version are rejected before they are instantiated.
 /// 2: Device::error_text() and Device::live().
-inline constexpr int kBlockApiVersion = 2;
+/// 3: FeedbackInputs p_d/saturated, FeedbackOutputs energy_tank_J (scenario D), capabilities.
+inline constexpr int kBlockApiVersion = 3;
 
 /// Identity and parameter table of one block implementation.
 struct BlockInfo {
-  std::string id;           ///< short id used in scenarios, e.g. "admittance"
+  std::string id;  ///< short id used in scenarios, e.g. "admittance"
   BlockKind kind = BlockKind::kController;
   std::string version;      ///< semantic version of the implementation
   std::string description;  ///< one sentence

@@ -15,7 +15,8 @@ namespace teleop {
 class BlockRegistry {
  public:
   /// Any of the four factory kinds.
-  using Factory = std::variant<DeviceFactoryFn, ControllerFactoryFn, FeedbackFactoryFn, RemoteFactoryFn>;
+  using Factory =
+      std::variant<DeviceFactoryFn, ControllerFactoryFn, FeedbackFactoryFn, RemoteFactoryFn>;
   /// One registered implementation.
   struct Entry {
     BlockInfo info;

@@ -22,7 +22,7 @@ struct PluginRecord {
   QString kind;
   QString version;
   bool loaded = false;
-  QString error;    ///< why it was rejected (empty when loaded)
+  QString error;  ///< why it was rejected (empty when loaded)
   /// False for a plugin this build left out (its SDK was not found): `path` is its
   /// `<plugin>.unavailable.json` marker and `error` says what is missing.
   bool built = true;
