@@ -113,14 +113,18 @@ BlockInfo block_info() {
   info.id = "ideal_point";
   info.kind = BlockKind::kRemote;
   info.version = "1.0.0";
+  info.capabilities = {{std::string(capability::kSimulated), "true"},
+                       {std::string(capability::kSurfacePoint), "wall.point"},
+                       {std::string(capability::kSurfaceNormal), "wall.normal"}};
   info.description =
       "Kinematic point robot that reaches the commanded pose exactly, against a planar "
       "spring-damper wall with regularised Coulomb friction (the analytic plant)";
   info.params = {
       vec3_param("initial_position", "m", Vec3(0, 0, 0.02), -10, 10,
                  "tool tip position at start, robot base frame"),
-      vec3_param("initial_rpy", "rad", Vec3(M_PI, 0, 0), -7, 7,
-                 "tool orientation at start as roll-pitch-yaw (default: tool z axis pointing down)"),
+      vec3_param(
+          "initial_rpy", "rad", Vec3(M_PI, 0, 0), -7, 7,
+          "tool orientation at start as roll-pitch-yaw (default: tool z axis pointing down)"),
       vec3_param("wall.point", "m", Vec3::Zero(), -10, 10, "a point on the wall surface"),
       vec3_param("wall.normal", "", Vec3(0, 0, 1), -1, 1, "outward wall normal (normalised)"),
       scalar_param("wall.stiffness", "N/m", 2.0e4, 0.0, 1e9, "wall stiffness Ke"),
