@@ -28,7 +28,25 @@ set(TELEOP_DATA_SUBDIR "${CMAKE_INSTALL_DATADIR}/teleop-console")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
 set(TELEOP_PLUGIN_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${TELEOP_PLUGIN_SUBDIR}")
-set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+# The console's own shared libraries (teleop-core, teleop-engine, the GUI) are private: they live
+# in lib/teleop-console/, off the linker path, and are found through RPATHs.
+set(TELEOP_PRIVATE_LIBDIR "${CMAKE_INSTALL_LIBDIR}/teleop-console")
+set(TELEOP_PRIVATE_LIB_OUTPUT_DIR "${PROJECT_BINARY_DIR}/${TELEOP_PRIVATE_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR};$ORIGIN/../${TELEOP_PRIVATE_LIBDIR}")
+
+## teleop_private_shared_library(<target> <output name>): one of the console's private shared
+## libraries: built into and installed in lib/teleop-console/ (no ldconfig, no SONAME version).
+function(teleop_private_shared_library target name)
+  set_target_properties(${target} PROPERTIES
+    OUTPUT_NAME ${name}
+    LIBRARY_OUTPUT_DIRECTORY ${TELEOP_PRIVATE_LIB_OUTPUT_DIR}
+    INSTALL_RPATH "$ORIGIN"
+    TELEOP_PRIVATE_LIBRARY ON)  # packaging/: no ldconfig trigger for it
+  # Calls inside the library bind locally (no PLT through interposition): the tick stays as
+  # fast as with a static library.
+  target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+  install(TARGETS ${target} LIBRARY DESTINATION ${TELEOP_PRIVATE_LIBDIR})
+endfunction()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 # On in the presets (CI builds with them): the project's own code builds without a warning.

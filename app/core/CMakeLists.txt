@@ -1,6 +1,7 @@
 # teleop_core: math, clock, block interfaces, parameter tables, signal types and lock-free rings.
 # Depends on Eigen only: no Qt, no Simbody (checked by tests/layering).
-add_library(teleop_core STATIC
+# A shared library (libteleop-core.so): the console, its plugins and the engine share one copy.
+add_library(teleop_core SHARED
   src/param.cpp
   src/names.cpp
   src/clock.cpp
@@ -15,3 +16,4 @@ add_library(teleop_core STATIC
 )
 target_include_directories(teleop_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(teleop_core PUBLIC Eigen3::Eigen)
+teleop_private_shared_library(teleop_core teleop-core)

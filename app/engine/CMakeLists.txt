@@ -1,6 +1,8 @@
-# teleop_engine: scenarios, sessions (the tick), metrics and run output. Qt-free: plugins reach it
-# through BlockRegistry, which the QtCore plugin host fills.
-add_library(teleop_engine STATIC
+# teleop_engine: scenarios, sessions (the tick), transports, metrics and run output. Qt-free:
+# plugins reach it through BlockRegistry, which the QtCore plugin host fills. One shared library
+# (libteleop-engine.so) for teleop-console, the GUI, teleop-remote and transport plugins, so
+# there is one registry and one engine per process.
+add_library(teleop_engine SHARED
   src/registry.cpp
   src/remote_query.cpp
   src/scenario_loader.cpp
@@ -18,3 +20,4 @@ add_library(teleop_engine STATIC
 target_include_directories(teleop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 find_package(Threads REQUIRED)
 target_link_libraries(teleop_engine PUBLIC teleop_core Threads::Threads PRIVATE yaml-cpp)
+teleop_private_shared_library(teleop_engine teleop-engine)

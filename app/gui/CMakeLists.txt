@@ -26,16 +26,14 @@ target_link_libraries(teleop-gui PUBLIC
   teleop_plugin_host teleop_engine teleop_recording teleop_plugin_sdk_gui Qt6::Widgets Qt6::OpenGLWidgets Qt6::PrintSupport
   QCustomPlotQt6::QCustomPlotQt6 assimp::assimp urdfdom::urdfdom_model PkgConfig::OSG)
 find_package(Threads REQUIRED)
-# teleop_net: the GUI master can use `transport: { plugin: dds }` (it holds its own copy of the
-# static engine, hence of the link registry, so it registers the transport itself).
-target_link_libraries(teleop-gui PRIVATE Threads::Threads teleop_net)
+target_link_libraries(teleop-gui PRIVATE Threads::Threads)
 # A private library of the console (dlopen()ed, linked by nothing else): it lives in
 # lib/teleop-console/, not on the linker path, in the build tree as in the install tree.
-set(TELEOP_GUI_SUBDIR "${CMAKE_INSTALL_LIBDIR}/teleop-console")
+set(TELEOP_GUI_SUBDIR "${TELEOP_PRIVATE_LIBDIR}")
 set_target_properties(teleop-gui PROPERTIES
   OUTPUT_NAME teleop-gui
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${TELEOP_GUI_SUBDIR}
-  INSTALL_RPATH "$ORIGIN/.."      # lib/, where project shared libraries go (none needed today)
+  INSTALL_RPATH "$ORIGIN;$ORIGIN/.."  # lib/teleop-console (teleop-core, teleop-engine), lib/
   TELEOP_PRIVATE_LIBRARY ON)      # packaging/: no ldconfig trigger for it
 install(TARGETS teleop-gui LIBRARY DESTINATION ${TELEOP_GUI_SUBDIR})
 set(TELEOP_GUI_BUILT ON PARENT_SCOPE)

@@ -12,7 +12,6 @@
 #include "recording_control.h"
 #include "teleop/host/run_options.h"
 #include "teleop/host/scenario_paths.h"
-#include "teleop/net/dds.h"
 #include "teleop_gui.h"
 
 namespace {
@@ -32,7 +31,6 @@ void set_default_gl_format() {
 extern "C" int teleop_gui_main(int argc, char** argv) {
   set_default_gl_format();
   QApplication app(argc, argv);
-  teleop::net::register_dds_transport();  // transport: { plugin: dds } (docs/network.md)
   QApplication::setApplicationName(QStringLiteral("teleop-console"));
   QApplication::setOrganizationName(QStringLiteral("teleop-console"));
 

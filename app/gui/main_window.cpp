@@ -433,9 +433,8 @@ void MainWindow::update_status() {
   st_overruns_->setText(tr("overruns %1 (max late %2 ms)")
                             .arg(runner_->overruns())
                             .arg(runner_->max_lateness_us() / 1000.0, 0, 'f', 2));
-  st_contact_->setText(have_last_
-                           ? tr("contact: %1").arg(QLatin1String(contact_name(last_.contact_state)))
-                           : tr("contact: —"));
+  st_contact_->setText(have_last_ ? tr("contact: %1").arg(contact_name(last_.contact_state))
+                                  : tr("contact: —"));
   const Outcome o = runner_->outcome();
   st_safety_->setText(tr("safety: %1").arg(QLatin1String(to_string(o))));
   st_safety_->setStyleSheet(

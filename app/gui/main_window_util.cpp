@@ -8,18 +8,8 @@
 
 namespace teleop::gui {
 
-const char* contact_name(std::uint8_t s) {
-  switch (static_cast<ContactState>(s)) {
-    case ContactState::kNoContact:
-      return "no contact";
-    case ContactState::kCollision:
-      return "collision";
-    case ContactState::kPenetration:
-      return "penetration";
-    case ContactState::kSaturation:
-      return "saturation";
-  }
-  return "?";
+QString contact_name(std::uint8_t s) {
+  return QString::fromLatin1(to_string(static_cast<ContactState>(s))).replace(u'_', u' ');
 }
 
 namespace {

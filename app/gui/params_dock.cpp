@@ -143,6 +143,8 @@ PluginSection* ParamsPanel::section_of(Scenario& sc, BlockKind kind) const {
       return &sc.feedback;
     case BlockKind::kRemote:
       return &sc.remote;
+    case BlockKind::kTransport:
+      return nullptr;  // the transport: section is a fixed section, not a plugin section
   }
   return nullptr;
 }

@@ -11,7 +11,7 @@ add_executable(teleop-console main.cpp headless_run.cpp run_loop.cpp
   report_tool.cpp
   keystore_command.cpp)
 target_link_libraries(teleop-console PRIVATE
-  teleop_batch_tables teleop_plugin_host teleop_recording teleop_net teleop_keystore teleop_engine
+  teleop_batch_tables teleop_plugin_host teleop_recording teleop_keystore teleop_engine
   Qt6::Core
   Threads::Threads)
 target_compile_definitions(teleop-console PRIVATE TELEOP_VERSION="${PROJECT_VERSION}")

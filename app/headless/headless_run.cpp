@@ -140,6 +140,11 @@ int list_plugins(const QStringList& plugin_dirs) {
                 r.loaded ? "loaded" : (r.built ? "FAILED" : "missing"), qPrintable(r.path));
     if (!r.loaded) std::printf("%-24s reason: %s\n", "", qPrintable(r.error));
   }
+  for (const BlockRegistry::Entry* e : registry.entries()) {  // in the console itself
+    if (e->origin != "built-in") continue;
+    std::printf("%-24s %-9s %-11s %-8s %s\n", e->info.id.c_str(), e->info.version.c_str(),
+                to_string(e->info.kind), "built-in", "(teleop-engine)");
+  }
   return 0;
 }
 
@@ -199,9 +204,12 @@ int print_parameter_reference(const QStringList& plugin_dirs) {
               "Fault injection for tests (docs/safety.md); every fault is off by default.",
               faults_param_table());
   print_table("`metrics:`", "Reference figures for MD and delta-f_max.", metrics_param_table());
+  std::string transports;
+  for (const std::string& id : registry.ids(BlockKind::kTransport))
+    transports += (transports.empty() ? "" : ", ") + id;
   print_table("`transport:`",
-              "Master <-> remote link: transport, channel emulation, link supervision, DDS "
-              "(docs/network.md).",
+              "Master <-> remote link: transport (" + transports +
+                  "), channel emulation, link supervision, DDS (docs/network.md).",
               transport_param_table());
   print_table("`passivity:`",
               "Time-domain passivity on the feedback path: Ryu-Hannaford PO/PC or the "
@@ -213,6 +221,8 @@ int print_parameter_reference(const QStringList& plugin_dirs) {
               "(docs/gui.md).",
               TeleopModes::param_table());
   for (const auto* e : registry.entries()) {
+    // Transports take their keys from the `transport:` table above; they are listed there.
+    if (e->info.kind == BlockKind::kTransport) continue;
     print_table("`" + std::string(to_string(e->info.kind)) + ": { plugin: " + e->info.id + " }`",
                 e->info.description + " (version " + e->info.version + ")", e->info.params);
   }

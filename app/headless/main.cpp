@@ -16,7 +16,6 @@
 #include "headless_run.h"
 #include "keystore_command.h"
 #include "run_loop.h"
-#include "teleop/net/dds.h"
 
 #ifndef TELEOP_GUI_LIBDIR
 #define TELEOP_GUI_LIBDIR "lib/teleop-console"
@@ -60,7 +59,6 @@ int main(int argc, char** argv) {
   if (const int rc = run_gui(argc, argv); rc >= 0) return rc;
   QCoreApplication app(argc, argv);
   QCoreApplication::setApplicationName(QStringLiteral("teleop-console"));
-  teleop::net::register_dds_transport();  // transport: { plugin: dds } (docs/network.md)
   QCoreApplication::setApplicationVersion(QStringLiteral(TELEOP_VERSION));
 
   QCommandLineParser cli;

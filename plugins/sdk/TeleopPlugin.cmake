@@ -66,7 +66,7 @@ function(teleop_add_plugin target)
     LIBRARY_OUTPUT_DIRECTORY ${TELEOP_PLUGIN_OUTPUT_DIR}
     # Installed plugins live in lib/teleop-console/plugins: reach the project's shared
     # libraries in lib/ relative to the plugin, so an unpacked tree works anywhere.
-    INSTALL_RPATH "$ORIGIN/${to_libdir}")
+    INSTALL_RPATH "$ORIGIN/..;$ORIGIN/${to_libdir}")
   target_link_libraries(${target} PRIVATE teleop_plugin_sdk ${P_LIBRARY})
   install(TARGETS ${target} LIBRARY DESTINATION ${TELEOP_PLUGIN_SUBDIR})
 endfunction()

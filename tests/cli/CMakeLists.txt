@@ -50,6 +50,12 @@ cli_test(version 0 "teleop-console [0-9]+\\.[0-9]+\\.[0-9]+" ${exe} --version)
 cli_test(list_plugins_reports_failures 0
          "admittance +1\\.0\\.0 +controller +loaded;FAILED;reason: API version mismatch"
          ${exe} --list-plugins --plugin-path ${TELEOP_FIXTURE_PLUGIN_DIR})
+# Transports are registry entries like every block kind: dds from its plugin, local built in.
+cli_test(list_plugins_shows_transports 0
+         "dds +1\\.0\\.0 +transport +loaded .*transport_dds\\.so;local +1\\.0\\.0 +transport +built-in"
+         ${exe} --list-plugins)
+cli_bad(unknown_transport
+        "unknown_transport.yaml:[0-9]+:[0-9]+: key 'transport.plugin': unknown transport 'carrier_pigeon' \\(available here: dds, local\\)")
 
 # Same seed and inputs give a byte-identical log.
 add_test(NAME cli.same_seed_same_log

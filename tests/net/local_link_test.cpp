@@ -29,6 +29,27 @@ TEST(LocalLink, ExplicitIdealLocalTransportIsBitIdenticalToTheDefault) {
   EXPECT_EQ(b.stats.to_master_lost, 0);
 }
 
+// The registry's `local` entry (make_local_link: the remote's own blocks, built from the
+// scenario) is the same link as the session's in-process one: run it under another id, so the
+// session takes it from the registry like any transport, and compare the logs bit for bit.
+TEST(LocalLink, TheRegistrysLocalTransportIsBitIdenticalToTheInProcessLink) {
+  BlockRegistry reg = test::builtin_registry(test::press_profile);
+  const BlockRegistry::Entry* local = reg.find(BlockKind::kTransport, "local");
+  ASSERT_NE(local, nullptr);
+  EXPECT_EQ(local->origin, "built-in");
+  BlockInfo info = local->info;
+  info.id = "local_from_registry";
+  reg.add(info, local->factory);
+  const auto a = test::run_yaml(kPressYaml, reg, {"transport.delay_ms=3", "transport.loss=0.05"});
+  const auto b = test::run_yaml(
+      kPressYaml, reg,
+      {"transport.plugin=local_from_registry", "transport.delay_ms=3", "transport.loss=0.05"});
+  ASSERT_EQ(a.records.size(), b.records.size());
+  for (size_t i = 0; i < a.records.size(); ++i) ASSERT_TRUE(same(a.records[i], b.records[i])) << i;
+  EXPECT_EQ(a.stats.to_master_lost, b.stats.to_master_lost);
+  EXPECT_GT(b.stats.to_master_lost, 0);
+}
+
 // Remote at remote tick j runs on the master packet of j - d; the master sees it at j + d. The
 // plant is time-invariant and the operator still for 0.5 s, so the delayed log is the ideal log
 // shifted by the round trip.

@@ -40,10 +40,15 @@ class OutageLink final : public RemoteLink {
   RemotePacket r_;
 };
 
-void register_outage() {
-  register_link_factory("outage", [](const Scenario& sc) -> std::unique_ptr<RemoteLink> {
-    return std::make_unique<OutageLink>(RemoteEndpoint::create(sc, *g_plan.registry, ""));
-  });
+// The test transport `outage`, registered like any transport (a registry entry).
+void add_outage(BlockRegistry& reg) {
+  BlockInfo info;
+  info.id = "outage";
+  info.kind = BlockKind::kTransport;
+  reg.add(info, TransportFactoryFn([](const Scenario& sc, const TransportContext& ctx) {
+            return std::unique_ptr<RemoteLink>(std::make_unique<OutageLink>(
+                RemoteEndpoint::create(sc, *ctx.registry, ctx.resource_dir)));
+          }));
 }
 
 const std::string kClutchedYaml =
@@ -55,16 +60,16 @@ double dist(const V3& a, const V3& b) {
 }
 
 TEST(LinkSupervision, OutageZeroForceControlledStopDisconnectAndReEngageWithoutAJump) {
-  register_outage();
   // In contact from ~2.5 s of the press; the operator releases the clutch at 3.5 s and
   // re-engages at 3.8 s, with the stylus elsewhere than where the outage left it.
-  const BlockRegistry reg = test::clutched_registry(
+  BlockRegistry reg = test::clutched_registry(
       [](double t) -> Vec3 {
         const double u = std::clamp((t - 4.0) / 0.5, 0.0, 1.0);  // presses 20 mm more after 4 s
         return test::press_profile(t) + Vec3(t > 3.6 ? 0.01 : 0.0, 0, -0.02 * u);
       },
       [](double t) { return !(t >= 3.5 && t < 3.8); });
   g_plan = {2500, 3000, -1, &reg};
+  add_outage(reg);
   const auto r = test::run_yaml(kClutchedYaml, reg);
   ASSERT_EQ(r.records.size(), 5000u);
   EXPECT_EQ(r.outcome, Outcome::kSuccess);
@@ -96,10 +101,9 @@ TEST(LinkSupervision, OutageZeroForceControlledStopDisconnectAndReEngageWithoutA
 }
 
 TEST(LinkSupervision, ShortGapsRenderZeroForceButDoNotStop) {
-  register_outage();
-  const BlockRegistry reg =
-      test::clutched_registry(test::press_profile, [](double) { return true; });
+  BlockRegistry reg = test::clutched_registry(test::press_profile, [](double) { return true; });
   g_plan = {3000, 3010, -1, &reg};  // 10 missing periods
+  add_outage(reg);
   const auto r = test::run_yaml(kClutchedYaml, reg);
   EXPECT_EQ(test::event_ticks(r, kEventLinkStale), std::vector<std::int64_t>{3003});
   EXPECT_TRUE(test::event_ticks(r, kEventLinkStop).empty());
@@ -115,10 +119,9 @@ TEST(LinkSupervision, ShortGapsRenderZeroForceButDoNotStop) {
 // the feedback packet, so the master's audit log names the check (here the force limit) at the
 // tick an in-process run logs it.
 TEST(LinkSupervision, RemoteSafetyEventsReachTheMasterInThePacket) {
-  register_outage();
-  const BlockRegistry reg =
-      test::clutched_registry(test::press_profile, [](double) { return true; });
+  BlockRegistry reg = test::clutched_registry(test::press_profile, [](double) { return true; });
   g_plan = {-1, -1, -1, &reg};
+  add_outage(reg);
   const std::vector<std::string> sets{"safety.force_limit=5"};
   const auto remote = test::run_yaml(kClutchedYaml, reg, sets);
   const auto local = test::run_yaml(test::press_yaml(5, "clutched"), reg, sets);
@@ -135,10 +138,9 @@ TEST(LinkSupervision, RemoteSafetyEventsReachTheMasterInThePacket) {
 }
 
 TEST(LinkSupervision, NonFiniteRemotePacketIsDroppedAndCounted) {
-  register_outage();
-  const BlockRegistry reg =
-      test::clutched_registry(test::press_profile, [](double) { return true; });
+  BlockRegistry reg = test::clutched_registry(test::press_profile, [](double) { return true; });
   g_plan = {-1, -1, 1000, &reg};
+  add_outage(reg);
   const Scenario sc = load_scenario_text(kClutchedYaml, "n.yaml", "/", {}, reg);
   Session s(sc, reg);
   std::vector<TickRecord> recs;

@@ -7,6 +7,7 @@ add_executable(unit_core_tests
   param_test.cpp
   safety_supervisor_test.cpp
   passivity_test.cpp
-  teleop_modes_test.cpp)
+  teleop_modes_test.cpp
+  enum_names_test.cpp)
 target_link_libraries(unit_core_tests PRIVATE teleop_core teleop_test_support GTest::gtest_main)
 gtest_discover_tests(unit_core_tests DISCOVERY_TIMEOUT 60)

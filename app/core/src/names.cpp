@@ -1,73 +1,49 @@
 #include <stdexcept>
 #include <string>
 
+#include "teleop/core/enum_names.h"
 #include "teleop/core/param.h"
 #include "teleop/core/plugin_info.h"
 #include "teleop/core/types.h"
 
 namespace teleop {
 
-const char* to_string(ContactState s) noexcept {
-  switch (s) {
-    case ContactState::kNoContact:
-      return "no_contact";
-    case ContactState::kCollision:
-      return "collision";
-    case ContactState::kPenetration:
-      return "penetration";
-    case ContactState::kSaturation:
-      return "saturation";
-  }
-  return "?";
-}
+namespace {
 
-const char* to_string(ParamType t) noexcept {
-  switch (t) {
-    case ParamType::kScalar:
-      return "scalar";
-    case ParamType::kInt:
-      return "int";
-    case ParamType::kBool:
-      return "bool";
-    case ParamType::kVec3:
-      return "vec3";
-    case ParamType::kMat3:
-      return "mat3";
-    case ParamType::kString:
-      return "string";
-    case ParamType::kPath:
-      return "path";
-  }
-  return "?";
-}
+constexpr EnumName<ContactState> kContactStates[] = {
+    {ContactState::kNoContact, "no_contact"},
+    {ContactState::kCollision, "collision"},
+    {ContactState::kPenetration, "penetration"},
+    {ContactState::kSaturation, "saturation"},
+};
+
+constexpr EnumName<ParamType> kParamTypes[] = {
+    {ParamType::kScalar, "scalar"}, {ParamType::kInt, "int"},   {ParamType::kBool, "bool"},
+    {ParamType::kVec3, "vec3"},     {ParamType::kMat3, "mat3"}, {ParamType::kString, "string"},
+    {ParamType::kPath, "path"},
+};
+
+constexpr EnumName<BlockKind> kBlockKinds[] = {
+    {BlockKind::kDevice, "device"},       {BlockKind::kController, "controller"},
+    {BlockKind::kFeedback, "feedback"},   {BlockKind::kRemote, "remote"},
+    {BlockKind::kTransport, "transport"},
+};
+
+}  // namespace
+
+const char* to_string(ContactState s) noexcept { return name_of(kContactStates, s); }
+
+const char* to_string(ParamType t) noexcept { return name_of(kParamTypes, t); }
 
 ParamType param_type_from_string(const std::string& name) {
-  for (ParamType t : {ParamType::kScalar, ParamType::kInt, ParamType::kBool, ParamType::kVec3,
-                      ParamType::kMat3, ParamType::kString, ParamType::kPath}) {
-    if (name == to_string(t)) return t;
-  }
+  if (const auto t = value_of(kParamTypes, name)) return *t;
   throw std::invalid_argument("unknown parameter type '" + name + "'");
 }
 
-const char* to_string(BlockKind k) noexcept {
-  switch (k) {
-    case BlockKind::kDevice:
-      return "device";
-    case BlockKind::kController:
-      return "controller";
-    case BlockKind::kFeedback:
-      return "feedback";
-    case BlockKind::kRemote:
-      return "remote";
-  }
-  return "?";
-}
+const char* to_string(BlockKind k) noexcept { return name_of(kBlockKinds, k); }
 
 BlockKind block_kind_from_string(const std::string& s) {
-  for (BlockKind k :
-       {BlockKind::kDevice, BlockKind::kController, BlockKind::kFeedback, BlockKind::kRemote}) {
-    if (s == to_string(k)) return k;
-  }
+  if (const auto k = value_of(kBlockKinds, s)) return *k;
   throw std::invalid_argument("unknown block kind '" + s + "'");
 }
 

@@ -4,7 +4,17 @@
 #include <algorithm>
 #include <cmath>
 
+#include "teleop/core/enum_names.h"
+
 namespace teleop {
+
+namespace {
+constexpr EnumName<Passivity::Mode> kModes[] = {
+    {Passivity::Mode::kOff, "off"},
+    {Passivity::Mode::kPoPc, "po_pc"},
+    {Passivity::Mode::kTdpa, "tdpa"},
+};
+}  // namespace
 
 ParamTable Passivity::param_table() {
   return {
@@ -38,15 +48,9 @@ Passivity::Params Passivity::configure(const ParamValues& values, int rate_hz, S
   p.dt = 1.0 / rate_hz;
   if (!values.contains("mode")) return p;  // a scenario built in code without the section: off
   const std::string& mode = values.text("mode");
-  if (mode == "off") {
-    p.mode = Mode::kOff;
-  } else if (mode == "po_pc") {
-    p.mode = Mode::kPoPc;
-  } else if (mode == "tdpa") {
-    p.mode = Mode::kTdpa;
-  } else {
-    throw ConfigError("passivity.mode: '" + mode + "' is not one of off, po_pc, tdpa");
-  }
+  const auto m = value_of(kModes, mode);
+  if (!m) throw ConfigError("passivity.mode: '" + mode + "' is not one of off, po_pc, tdpa");
+  p.mode = *m;
   p.side = side;
   p.dt = 1.0 / rate_hz;
   p.max_damping = values.scalar("max_damping");
@@ -59,17 +63,7 @@ Passivity::Params Passivity::configure(const ParamValues& values, int rate_hz, S
   return p;
 }
 
-const char* Passivity::to_string(Mode m) noexcept {
-  switch (m) {
-    case Mode::kOff:
-      return "off";
-    case Mode::kPoPc:
-      return "po_pc";
-    case Mode::kTdpa:
-      return "tdpa";
-  }
-  return "?";
-}
+const char* Passivity::to_string(Mode m) noexcept { return name_of(kModes, m); }
 
 void Passivity::receive(const Params& p, State& s, double energy_in) noexcept {
   if (p.mode != Mode::kTdpa || !std::isfinite(energy_in)) return;

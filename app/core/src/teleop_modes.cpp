@@ -2,23 +2,21 @@
 
 #include <cmath>
 
+#include "teleop/core/enum_names.h"
+
 namespace teleop {
 
 namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 }  // namespace
 
-const char* to_string(TeleopPhase p) noexcept {
-  switch (p) {
-    case TeleopPhase::kClutched:
-      return "clutched";
-    case TeleopPhase::kAligning:
-      return "aligning";
-    case TeleopPhase::kFollowing:
-      return "following";
-  }
-  return "?";
-}
+constexpr EnumName<TeleopPhase> kTeleopPhases[] = {
+    {TeleopPhase::kClutched, "clutched"},
+    {TeleopPhase::kAligning, "aligning"},
+    {TeleopPhase::kFollowing, "following"},
+};
+
+const char* to_string(TeleopPhase p) noexcept { return name_of(kTeleopPhases, p); }
 
 bool TeleopModes::Params::neutral() const noexcept {
   return motion_scale == 1.0 && !lock_translation && !lock_rotation;

@@ -4,29 +4,23 @@
 #include <limits>
 #include <string>
 
+#include "teleop/core/enum_names.h"
+
 namespace teleop {
 
-const char* to_string(FaultKind k) noexcept {
-  switch (k) {
-    case FaultKind::kDeviceDropout:
-      return "device_dropout";
-    case FaultKind::kDeviceNan:
-      return "device_nan";
-    case FaultKind::kFtSpike:
-      return "ft_spike";
-    case FaultKind::kFtFreeze:
-      return "ft_freeze";
-    case FaultKind::kFtNan:
-      return "ft_nan";
-    case FaultKind::kRemoteStall:
-      return "remote_stall";
-    case FaultKind::kClockOverrun:
-      return "clock_overrun";
-    case FaultKind::kCount:
-      break;
-  }
-  return "?";
-}
+namespace {
+constexpr EnumName<FaultKind> kFaultKinds[] = {
+    {FaultKind::kDeviceDropout, "device_dropout"},
+    {FaultKind::kDeviceNan, "device_nan"},
+    {FaultKind::kFtSpike, "ft_spike"},
+    {FaultKind::kFtFreeze, "ft_freeze"},
+    {FaultKind::kFtNan, "ft_nan"},
+    {FaultKind::kRemoteStall, "remote_stall"},
+    {FaultKind::kClockOverrun, "clock_overrun"},
+};
+}  // namespace
+
+const char* to_string(FaultKind k) noexcept { return name_of(kFaultKinds, k); }
 
 ParamTable faults_param_table() {
   ParamTable t;

@@ -34,6 +34,29 @@ std::uint64_t mix(std::uint64_t x) {
 }
 }  // namespace
 
+BlockInfo local_transport_info() {
+  BlockInfo info;
+  info.id = "local";
+  info.kind = BlockKind::kTransport;
+  info.version = "1.0.0";
+  info.description =
+      "In-process link: the remote runs in the master's tick behind two emulated channels "
+      "(transport: delay, jitter, loss, bursts).";
+  return info;
+}
+
+std::unique_ptr<RemoteLink> make_local_link(const Scenario& sc, const TransportContext& ctx) {
+  return std::make_unique<LocalLink>(RemoteEndpoint::create(sc, *ctx.registry, ctx.resource_dir),
+                                     channel_params(sc.transport, sc.rate_hz, true),
+                                     channel_params(sc.transport, sc.rate_hz, false), sc.seed);
+}
+
+LocalLink::LocalLink(std::unique_ptr<RemoteEndpoint> endpoint, const ChannelParams& to_remote,
+                     const ChannelParams& to_master, std::uint64_t seed)
+    : LocalLink(*endpoint, to_remote, to_master, seed) {
+  owned_ = std::move(endpoint);
+}
+
 LocalLink::LocalLink(RemoteEndpoint& endpoint, const ChannelParams& to_remote,
                      const ChannelParams& to_master, std::uint64_t seed)
     : endpoint_(endpoint),

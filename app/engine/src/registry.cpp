@@ -1,6 +1,10 @@
 #include "teleop/engine/registry.h"
 
+#include "teleop/engine/local_link.h"
+
 namespace teleop {
+
+BlockRegistry::BlockRegistry() { add(local_transport_info(), TransportFactoryFn(make_local_link)); }
 
 void BlockRegistry::add(BlockInfo info, Factory factory, std::string origin) {
   auto key = std::make_pair(static_cast<int>(info.kind), info.id);

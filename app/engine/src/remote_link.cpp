@@ -3,8 +3,6 @@
 #include "teleop/engine/remote_link.h"
 
 #include <cmath>
-#include <map>
-#include <mutex>
 
 #include "teleop/core/safety_supervisor.h"
 
@@ -109,35 +107,6 @@ const char* link_event_name(std::uint32_t kind) noexcept {
     default:
       return nullptr;
   }
-}
-
-namespace {
-std::mutex& factories_mutex() {
-  static std::mutex m;
-  return m;
-}
-std::map<std::string, LinkFactoryFn>& factories() {
-  static std::map<std::string, LinkFactoryFn> f;
-  return f;
-}
-}  // namespace
-
-void register_link_factory(const std::string& id, LinkFactoryFn factory) {
-  std::lock_guard<std::mutex> lock(factories_mutex());
-  factories()[id] = std::move(factory);
-}
-
-std::vector<std::string> transport_ids() {
-  std::lock_guard<std::mutex> lock(factories_mutex());
-  std::vector<std::string> ids{"local"};
-  for (const auto& [id, fn] : factories()) ids.push_back(id);
-  return ids;
-}
-
-const LinkFactoryFn* find_link_factory(const std::string& id) {
-  std::lock_guard<std::mutex> lock(factories_mutex());
-  auto it = factories().find(id);
-  return it == factories().end() ? nullptr : &it->second;
 }
 
 }  // namespace teleop

@@ -312,7 +312,7 @@ Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
   s.transport = read_fixed(src, root, "transport", transport_param_table(), base_dir);
   s.passivity = read_fixed(src, root, "passivity", Passivity::param_table(), base_dir);
   s.teleop = read_fixed(src, root, "teleop", TeleopModes::param_table(), base_dir);
-  if (const auto ids = transport_ids();
+  if (const auto ids = reg.ids(BlockKind::kTransport);
       std::find(ids.begin(), ids.end(), s.transport.text("plugin")) == ids.end()) {
     std::string list;
     for (const auto& id : ids) list += (list.empty() ? "" : ", ") + id;

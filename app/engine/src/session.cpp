@@ -96,7 +96,7 @@ Session::Session(const Scenario& scenario, const BlockRegistry& registry,
     throw ScenarioError(scenario.source_file, 0, 0, "passivity", ex.what());
   }
 
-  // The master <-> remote link: in-process by default, or a registered transport (dds).
+  // The master <-> remote link: in process by default, or a transport from the registry (dds).
   link_sup_ = SupervisionParams::from(scenario.transport, scenario.rate_hz);
   const std::string& transport = scenario.transport.text("plugin");
   if (in_process) {
@@ -105,8 +105,8 @@ Session::Session(const Scenario& scenario, const BlockRegistry& registry,
     link_ = std::make_unique<LocalLink>(
         *endpoint_, channel_params(scenario.transport, scenario.rate_hz, true),
         channel_params(scenario.transport, scenario.rate_hz, false), scenario.seed);
-  } else if (const LinkFactoryFn* make = find_link_factory(transport)) {
-    link_ = (*make)(scenario);
+  } else if (const BlockRegistry::Entry* e = registry.find(BlockKind::kTransport, transport)) {
+    link_ = std::get<TransportFactoryFn>(e->factory)(scenario, {&registry, resource_dir});
   } else {
     throw ScenarioError(scenario.source_file, 0, 0, "transport.plugin",
                         "transport '" + transport + "' is not available in this program");

@@ -168,14 +168,23 @@ class DdsLink final : public RemoteLink {
 
 }  // namespace
 
-void register_dds_transport() {
-  register_link_factory("dds", [](const Scenario& sc) -> std::unique_ptr<RemoteLink> {
-    try {
-      return std::make_unique<DdsLink>(sc);
-    } catch (const SecurityError& e) {
-      throw ScenarioError(sc.source_file, 0, 0, "transport.dds.security", e.what());
-    }
-  });
+BlockInfo dds_transport_info() {
+  BlockInfo info;
+  info.id = "dds";
+  info.kind = BlockKind::kTransport;
+  info.version = "1.0.0";
+  info.description =
+      "Link over Eclipse Cyclone DDS to teleop-remote (ROS 2 topic and type names, optional DDS "
+      "Security; keys transport.dds.* of the transport: section).";
+  return info;
+}
+
+std::unique_ptr<RemoteLink> make_dds_link(const Scenario& sc, const TransportContext&) {
+  try {
+    return std::make_unique<DdsLink>(sc);
+  } catch (const SecurityError& e) {
+    throw ScenarioError(sc.source_file, 0, 0, "transport.dds.security", e.what());
+  }
 }
 
 }  // namespace teleop::net

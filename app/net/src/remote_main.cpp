@@ -90,10 +90,12 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, on_signal);
   opt.stop = &g_stop;
   try {
-    teleop::net::register_dds_transport();
     teleop::host::PluginHost host;
     teleop::BlockRegistry registry;
     host.load_all(teleop::host::PluginHost::search_path(plugin_dirs), registry);
+    // The server is the other end of `dds`: it knows the transport without its plugin.
+    registry.add(teleop::net::dds_transport_info(),
+                 teleop::TransportFactoryFn(teleop::net::make_dds_link));
     const QString path = teleop::host::resolve_scenario(scenario);
     teleop::Scenario sc = teleop::load_scenario(path.toStdString(), sets, registry);
     if (sc.transport.text("plugin") != "dds") {

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "teleop/engine/remote_link.h"
 #include "teleop/sdk/metadata.h"
 #include "teleop/sdk/plugin.h"
 
@@ -197,6 +198,12 @@ PluginRecord PluginHost::load_file(const QString& path, BlockRegistry& registry)
     case BlockKind::kFeedback:
       if (auto* p = qobject_cast<sdk::FeedbackPlugin*>(obj))
         factory = make_factory<sdk::FeedbackPlugin, FeedbackFactoryFn>(p);
+      break;
+    case BlockKind::kTransport:
+      if (auto* p = qobject_cast<sdk::TransportPlugin*>(obj)) {
+        factory = TransportFactoryFn(
+            [p](const Scenario& sc, const TransportContext& c) { return p->create(sc, c); });
+      }
       break;
     case BlockKind::kRemote:
       if (auto* p = qobject_cast<sdk::RemotePlugin*>(obj))

@@ -17,6 +17,8 @@ QString expected_iid(BlockKind kind) {
       return QStringLiteral(TELEOP_FEEDBACK_PLUGIN_IID);
     case BlockKind::kRemote:
       return QStringLiteral(TELEOP_REMOTE_PLUGIN_IID);
+    case BlockKind::kTransport:
+      return QStringLiteral(TELEOP_TRANSPORT_PLUGIN_IID);
   }
   return {};
 }
@@ -87,8 +89,8 @@ BlockInfo block_info_from_json(const QJsonObject& meta, int* api) {
   try {
     info.kind = block_kind_from_string(required_string(meta, "kind", here).toStdString());
   } catch (const std::invalid_argument&) {
-    throw ConfigError(
-        (here + ": 'kind' must be device, controller, feedback or remote").toStdString());
+    throw ConfigError((here + ": 'kind' must be device, controller, feedback, remote or transport")
+                          .toStdString());
   }
   info.version = required_string(meta, "version", here).toStdString();
   info.description = meta.value("description").toString().toStdString();

@@ -11,10 +11,11 @@
 
 namespace teleop {
 
-/// The plugin kinds the console knows.
-enum class BlockKind { kDevice, kController, kFeedback, kRemote };
+/// The plugin kinds the console knows. A transport is the master <-> remote link (`local`
+/// in process, `dds` over the network); its factory lives in the engine (registry.h).
+enum class BlockKind { kDevice, kController, kFeedback, kRemote, kTransport };
 
-/// "device", "controller", "feedback", "remote".
+/// "device", "controller", "feedback", "remote", "transport".
 const char* to_string(BlockKind k) noexcept;
 /// Inverse of to_string(BlockKind); throws std::invalid_argument.
 BlockKind block_kind_from_string(const std::string& s);
@@ -22,7 +23,8 @@ BlockKind block_kind_from_string(const std::string& s);
 /// Version of the block interfaces in blocks.h. Bump on any change to them; plugins built
 /// against another version are rejected before they are instantiated.
 /// 2: Device::error_text() and Device::live().
-/// 3: FeedbackInputs p_d/saturated, FeedbackOutputs energy_tank_J (scenario D), capabilities.
+/// 3: FeedbackInputs p_d/saturated, FeedbackOutputs energy_tank_J (scenario D), capabilities,
+///    transport plugins.
 inline constexpr int kBlockApiVersion = 3;
 
 /// Identity and parameter table of one block implementation.

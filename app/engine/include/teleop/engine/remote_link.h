@@ -119,14 +119,4 @@ inline constexpr double kMaxPacketEnergy = 1e6;
 bool plausible(const MasterPacket& p) noexcept;
 bool plausible(const RemotePacket& p) noexcept;
 
-/// Creates a link for a scenario whose transport plugin is not `local` (registered by the
-/// library that implements it, e.g. app/net for `dds`).
-using LinkFactoryFn = std::function<std::unique_ptr<RemoteLink>(const Scenario&)>;
-/// Registers `factory` under `id` (call before creating a Session).
-void register_link_factory(const std::string& id, LinkFactoryFn factory);
-/// "local" followed by the registered ids.
-std::vector<std::string> transport_ids();
-/// The factory for `id`, or nullptr.
-const LinkFactoryFn* find_link_factory(const std::string& id);
-
 }  // namespace teleop

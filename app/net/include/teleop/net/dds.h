@@ -1,18 +1,25 @@
 #pragma once
 /// \file The `dds` transport: the master <-> remote link over Eclipse Cyclone DDS with ROS 2
-/// topic and type names (docs/network.md). `register_dds_transport()` makes scenarios with
-/// `transport: { plugin: dds }` create a DdsLink; `run_remote_server()` is the robot side.
+/// topic and type names (docs/network.md). plugins/transport_dds registers `make_dds_link()` as
+/// the `dds` transport; `run_remote_server()` is the robot side (teleop-remote).
 #include <atomic>
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "teleop/engine/registry.h"
+#include "teleop/engine/remote_link.h"
 #include "teleop/engine/scenario.h"
 
 namespace teleop::net {
 
-/// Registers the `dds` link factory with the engine (idempotent). Call before loading scenarios.
-void register_dds_transport();
+/// Metadata of the `dds` transport (kind transport; no parameters of its own: its keys are the
+/// `transport.dds.*` rows of transport_param_table()).
+BlockInfo dds_transport_info();
+
+/// Opens the master's side of the link for a scenario with `transport: { plugin: dds }`: waits
+/// for the remote (dds.connect_timeout). Throws ScenarioError naming the transport key.
+std::unique_ptr<RemoteLink> make_dds_link(const Scenario& scenario, const TransportContext& ctx);
 
 /// The Cyclone XML configuration for a resolved `transport:` section: bound to
 /// `dds.interface` (default `lo`), multicast off on loopback, unicast `dds.peers`.

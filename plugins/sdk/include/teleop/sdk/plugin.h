@@ -8,6 +8,8 @@
 
 #include "teleop/core/blocks.h"
 #include "teleop/core/plugin_info.h"
+#include "teleop/engine/registry.h"
+#include "teleop/engine/remote_link.h"
 
 namespace teleop::sdk {
 
@@ -47,6 +49,17 @@ class RemotePlugin {
                                          const BlockContext& ctx) const = 0;
 };
 
+/// Creates the master's link to the remote for a scenario whose `transport.plugin` is the
+/// plugin's id (e.g. `dds`).
+class TransportPlugin {
+ public:
+  virtual ~TransportPlugin() = default;
+  /// Validates the scenario's `transport:` section (throws ScenarioError naming the key) and
+  /// opens the link.
+  virtual std::unique_ptr<RemoteLink> create(const Scenario& scenario,
+                                             const TransportContext& ctx) const = 0;
+};
+
 }  // namespace teleop::sdk
 
 // The IIDs carry the block API version (teleop::kBlockApiVersion); the loader compares them
@@ -55,11 +68,13 @@ class RemotePlugin {
 #define TELEOP_CONTROLLER_PLUGIN_IID "org.teleop-console.ControllerPlugin/3"
 #define TELEOP_FEEDBACK_PLUGIN_IID "org.teleop-console.FeedbackPlugin/3"
 #define TELEOP_REMOTE_PLUGIN_IID "org.teleop-console.RemotePlugin/3"
+#define TELEOP_TRANSPORT_PLUGIN_IID "org.teleop-console.TransportPlugin/3"
 
 Q_DECLARE_INTERFACE(teleop::sdk::DevicePlugin, TELEOP_DEVICE_PLUGIN_IID)
 Q_DECLARE_INTERFACE(teleop::sdk::ControllerPlugin, TELEOP_CONTROLLER_PLUGIN_IID)
 Q_DECLARE_INTERFACE(teleop::sdk::FeedbackPlugin, TELEOP_FEEDBACK_PLUGIN_IID)
 Q_DECLARE_INTERFACE(teleop::sdk::RemotePlugin, TELEOP_REMOTE_PLUGIN_IID)
+Q_DECLARE_INTERFACE(teleop::sdk::TransportPlugin, TELEOP_TRANSPORT_PLUGIN_IID)
 
 static_assert(std::string_view(TELEOP_CONTROLLER_PLUGIN_IID).ends_with("/3") &&
                   teleop::kBlockApiVersion == 3,

@@ -1,0 +1,4 @@
+name: "unknown transport"
+duration: 1
+transport:
+  plugin: carrier_pigeon
