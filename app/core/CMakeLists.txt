@@ -10,6 +10,8 @@ add_library(teleop_core STATIC
   src/orientation_filter.cpp
   src/contact_classifier.cpp
   src/safety_supervisor.cpp
+  src/master_safety.cpp
+  src/remote_safety.cpp
   src/passivity.cpp
   src/servo_link.cpp
 )

@@ -6,6 +6,9 @@ add_library(teleop_engine STATIC
   src/scenario_loader.cpp
   src/scenario_writer.cpp
   src/session.cpp
+  src/master_station.cpp
+  src/event_log.cpp
+  src/link_supervisor.cpp
   src/remote_link.cpp
   src/remote_endpoint.cpp
   src/local_link.cpp

@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "teleop/engine/scenario.h"
+
 namespace teleop {
 
 ChannelParams channel_params(const ParamValues& t, int rate_hz, bool to_remote) {
@@ -34,16 +36,23 @@ std::uint64_t mix(std::uint64_t x) {
 }
 }  // namespace
 
-LocalLink::LocalLink(RemoteEndpoint& endpoint, const ChannelParams& to_remote,
+LocalLink::LocalLink(std::unique_ptr<RemoteEndpoint> endpoint, const ChannelParams& to_remote,
                      const ChannelParams& to_master, std::uint64_t seed)
-    : endpoint_(endpoint),
+    : endpoint_(std::move(endpoint)),
       up_(to_remote, mix(seed ^ 0x6c696e6b2d7570ull)),
       down_(to_master, mix(seed ^ 0x6c696e6b2d646eull)) {}
+
+std::unique_ptr<LocalLink> LocalLink::create(const Scenario& sc, const BlockRegistry& registry,
+                                             const std::string& resource_dir) {
+  return std::make_unique<LocalLink>(RemoteEndpoint::create(sc, registry, resource_dir),
+                                     channel_params(sc.transport, sc.rate_hz, true),
+                                     channel_params(sc.transport, sc.rate_hz, false), sc.seed);
+}
 
 bool LocalLink::exchange(std::int64_t tick, const MasterPacket& cmd, RemotePacket& reply) noexcept {
   up_.push(tick, cmd.seq, cmd);
   const bool got = up_.pop(tick, in_);
-  endpoint_.step(tick, got ? &in_ : nullptr, out_);
+  endpoint_->step(tick, got ? &in_ : nullptr, out_);
   down_.push(tick, out_.seq, out_);
   return down_.pop(tick, reply);
 }
@@ -56,7 +65,7 @@ LinkStats LocalLink::stats() const noexcept {
   s.to_master_sent = down_.stats().sent;
   s.to_master_lost = down_.stats().lost;
   s.to_master_stale = down_.stats().stale;
-  s.bad_packets = endpoint_.bad_packets();
+  s.bad_packets = endpoint_->bad_packets();
   return s;
 }
 

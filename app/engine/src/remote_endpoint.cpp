@@ -5,31 +5,24 @@
 #include <cmath>
 
 #include "create_block.h"
+#include "teleop/engine/fault_injection.h"
 #include "teleop/engine/registry.h"
 #include "teleop/engine/scenario.h"
 
 namespace teleop {
 
-SupervisionParams SupervisionParams::from(const ParamValues& t, int rate_hz) {
-  SupervisionParams s;
-  s.stale_periods = static_cast<int>(t.integer("supervision.stale_periods"));
-  s.stop_misses = static_cast<int>(t.integer("supervision.stop_misses"));
-  s.disconnect_ticks =
-      static_cast<int>(std::lround(t.scalar("supervision.disconnect_ms") * rate_hz / 1000.0));
-  return s;
-}
-
-RemoteEndpoint::RemoteEndpoint(Controller& controller, Remote& remote,
-                               const SafetySupervisor::Params& safety,
-                               SafetySupervisor::State& safety_state, const SupervisionParams& sup,
-                               const Passivity::Params& passivity) noexcept
-    : controller_(&controller),
-      remote_(&remote),
+RemoteEndpoint::RemoteEndpoint(std::unique_ptr<Controller> controller,
+                               std::unique_ptr<Remote> remote,
+                               const SafetySupervisor::Params& safety, const SupervisionParams& sup,
+                               const Passivity::Params& passivity)
+    : controller_(std::move(controller)),
+      remote_(std::move(remote)),
       safety_p_(safety),
-      safety_s_(&safety_state),
       sup_(sup),
       pass_p_(passivity) {
   remote_->initial_state(state_);
+  controller_->reset(state_.ee);
+  safety_s_ = RemoteSafety::make_state(state_.ee);
   ctrl_.p_d = ctrl_.p_c = state_.ee.p;
   ctrl_.q_c = state_.ee.q;
   last_.p_h = state_.ee.p;
@@ -47,11 +40,10 @@ std::unique_ptr<RemoteEndpoint> RemoteEndpoint::create(const Scenario& sc,
   ctx.resource_dir = resource_dir;
   auto controller = detail::create_block<ControllerFactoryFn>(sc, registry, BlockKind::kController,
                                                               sc.controller, ctx);
-  auto remote =
+  std::unique_ptr<Remote> remote =
       detail::create_block<RemoteFactoryFn>(sc, registry, BlockKind::kRemote, sc.remote, ctx);
-  RemoteState s0;
-  remote->initial_state(s0);
-  controller->reset(s0.ee);
+  const FaultPlan faults = FaultPlan::configure(sc.faults, sc.rate_hz);
+  if (faults.any()) remote = make_faulty_remote(std::move(remote), faults);
   SafetySupervisor::Params safety;
   try {
     safety = SafetySupervisor::configure(sc.safety, sc.rate_hz);
@@ -64,29 +56,30 @@ std::unique_ptr<RemoteEndpoint> RemoteEndpoint::create(const Scenario& sc,
   } catch (const ConfigError& ex) {
     throw ScenarioError(sc.source_file, 0, 0, "passivity", ex.what());
   }
-  auto own_safety = std::make_unique<SafetySupervisor::State>(SafetySupervisor::make_state(s0.ee));
-  auto ep = std::make_unique<RemoteEndpoint>(*controller, *remote, safety, *own_safety,
-                                             SupervisionParams::from(sc.transport, sc.rate_hz),
-                                             passivity);
-  ep->own_safety_ = std::move(own_safety);
-  ep->own_controller_ = std::move(controller);
-  ep->own_remote_ = std::move(remote);
-  return ep;
+  return std::make_unique<RemoteEndpoint>(std::move(controller), std::move(remote), safety,
+                                          SupervisionParams::from(sc.transport, sc.rate_hz),
+                                          passivity);
 }
 
 RemoteEndpoint::~RemoteEndpoint() = default;
 
 void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePacket& out) noexcept {
-  if (own_safety_) SafetySupervisor::begin_tick(*safety_s_);  // in process, the Session does it
   if (cmd && !plausible(*cmd)) {
     ++bad_;
     cmd = nullptr;
   }
+  // The operator's safety reset on the master clears this half too, before the tick's checks.
+  if (cmd && RemoteSafety::apply_reset(safety_s_, cmd->safety_reset_epoch, state_.ee))
+    controller_->reset(state_.ee);
+  RemoteSafety::begin_tick(safety_s_);
+  if (cmd) RemoteSafety::apply_master_stop(safety_s_, cmd->safety_stop);
   bool realign = false;
   if (cmd) {
-    // A new engagement epoch re-aligns the controller on the measured pose (nothing jumps).
+    // A new engagement epoch re-aligns the controller and the command limiter on the measured
+    // pose (nothing jumps).
     if (have_master_ ? cmd->engage_epoch != last_.engage_epoch : cmd->engage_epoch != 0) {
       controller_->reset(state_.ee);
+      RemoteSafety::reset_reference(safety_s_, state_.ee);
       stopped_ = false;
       realign = true;
     }
@@ -118,7 +111,7 @@ void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePack
   // non-finite => last finite), then the command (non-finite => the last safe one as a whole,
   // workspace box, rate limit). A latched protective stop holds the robot.
   const double sensed = state_.sensor.force.norm();
-  const Wrench sensor = SafetySupervisor::check_sensor(safety_p_, *safety_s_, state_.sensor);
+  const Wrench sensor = RemoteSafety::check_sensor(safety_p_, safety_s_, state_.sensor);
   // Until aligned, the master's disengaged reference may belong to another robot (a remote
   // restarted mid-run): hold the pose this robot had when the master first reached it.
   const bool follow = aligned_ || !have_master_;
@@ -142,9 +135,9 @@ void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePack
   }
   ControllerInputs cin{p_ref, follow ? last_.q_h : hold_.q, sensor, state_.ee.q};
   controller_->step(cin, ctrl_);
-  const bool stop = SafetySupervisor::hold(*safety_s_);
+  const bool stop = RemoteSafety::hold(safety_s_);
   const Pose safe_cmd =
-      SafetySupervisor::check_command(safety_p_, *safety_s_, ctrl_.p_c, ctrl_.q_c, state_.ee);
+      RemoteSafety::check_command(safety_p_, safety_s_, ctrl_.p_c, ctrl_.q_c, state_.ee);
   RemoteCommand rc{safe_cmd, stop || stopped_};
   remote_->step(rc, state_);
 
@@ -157,17 +150,8 @@ void RemoteEndpoint::step(std::int64_t tick, const MasterPacket* cmd, RemotePack
   out.sensed_force = sensed;
   out.safety_stop = stop;
   out.status = (holding ? kRemoteHolding : 0u) | (stopped_ ? kRemoteStopped : 0u);
-  if (own_safety_) {  // a remote process: its supervisor's events travel to the master
-    for (int i = 0; i < safety_s_->event_count; ++i) {
-      const SafetySupervisor::Event& e = safety_s_->events[static_cast<size_t>(i)];
-      ++safety_events_;
-      safety_check_ = static_cast<std::uint8_t>(e.check);
-      safety_value_ = e.value;
-    }
-  }
-  out.safety_event_count = safety_events_;
-  out.safety_check = safety_check_;
-  out.safety_value = safety_value_;
+  RemoteSafety::end_tick(safety_s_);
+  out.safety = safety_s_.report;
   out.energy_in = pass_s_.e_in;
   out.energy_obs = Passivity::observed(pass_s_);
   out.energy_diss = pass_s_.e_diss;

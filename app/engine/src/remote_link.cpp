@@ -72,7 +72,18 @@ bool plausible_energy(double e) { return e >= 0.0 && e <= kMaxPacketEnergy; }
 }  // namespace
 
 bool plausible(const MasterPacket& p) noexcept {
-  return finite_pose(p.p_h, p.q_h) && plausible_energy(p.energy_in);
+  return finite_pose(p.p_h, p.q_h) && plausible_energy(p.energy_in) &&
+         p.safety_stop < static_cast<std::uint8_t>(SafetyCheck::kCount);
+}
+
+bool plausible(const SafetyReport& r) noexcept {
+  const auto known = [](std::uint8_t c) {
+    return c < static_cast<std::uint8_t>(SafetyCheck::kCount);
+  };
+  if (!known(r.stop_cause)) return false;
+  for (const SafetySupervisor::Event& e : r.recent)
+    if (!known(static_cast<std::uint8_t>(e.check)) || !std::isfinite(e.value)) return false;
+  return true;
 }
 
 bool plausible(const RemotePacket& p) noexcept {
@@ -87,9 +98,7 @@ bool plausible(const RemotePacket& p) noexcept {
   if (!plausible_energy(p.energy_in) || !plausible_energy(p.energy_diss) ||
       !(std::abs(p.energy_obs) <= kMaxPacketEnergy))
     return false;
-  if (p.safety_check >= static_cast<std::uint8_t>(SafetyCheck::kCount) ||
-      !std::isfinite(p.safety_value))
-    return false;
+  if (!plausible(p.safety)) return false;
   return std::isfinite(p.sensed_force) && p.state.joint_count >= 0 &&
          p.state.joint_count <= RemoteState::kMaxJoints;
 }

@@ -233,6 +233,8 @@ void to_msg(const MasterPacket& p, CommandMsg& m) noexcept {
   m.engage_epoch = p.engage_epoch;
   m.engaged = p.engaged;
   m.energy_in = p.energy_in;
+  m.safety_stop = p.safety_stop;
+  m.safety_reset_epoch = p.safety_reset_epoch;
 }
 
 void from_msg(const CommandMsg& m, MasterPacket& p) noexcept {
@@ -243,6 +245,8 @@ void from_msg(const CommandMsg& m, MasterPacket& p) noexcept {
   p.engage_epoch = m.engage_epoch;
   p.engaged = m.engaged;
   p.energy_in = m.energy_in;
+  p.safety_stop = m.safety_stop;
+  p.safety_reset_epoch = m.safety_reset_epoch;
 }
 
 void to_msg(const RemotePacket& p, FeedbackMsg& m) noexcept {
@@ -280,9 +284,13 @@ void to_msg(const RemotePacket& p, FeedbackMsg& m) noexcept {
   m.energy_in = p.energy_in;
   m.energy_obs = p.energy_obs;
   m.energy_diss = p.energy_diss;
-  m.safety_event_count = p.safety_event_count;
-  m.safety_check = p.safety_check;
-  m.safety_value = p.safety_value;
+  m.safety_event_count = p.safety.count;
+  for (int i = 0; i < SafetyReport::kSlots; ++i) {
+    m.safety_checks[i] = static_cast<std::uint8_t>(p.safety.recent[static_cast<size_t>(i)].check);
+    m.safety_values[i] = p.safety.recent[static_cast<size_t>(i)].value;
+  }
+  m.safety_stop_cause = p.safety.stop_cause;
+  m.safety_reset_epoch = p.safety.reset_epoch;
 }
 
 void from_msg(const FeedbackMsg& m, RemotePacket& p) noexcept {
@@ -320,9 +328,14 @@ void from_msg(const FeedbackMsg& m, RemotePacket& p) noexcept {
   p.energy_in = m.energy_in;
   p.energy_obs = m.energy_obs;
   p.energy_diss = m.energy_diss;
-  p.safety_event_count = m.safety_event_count;
-  p.safety_check = m.safety_check;
-  p.safety_value = m.safety_value;
+  p.safety.count = m.safety_event_count;
+  for (int i = 0; i < SafetyReport::kSlots; ++i) {
+    // An unknown code stays out of range, so plausible() drops the packet.
+    p.safety.recent[static_cast<size_t>(i)] = {static_cast<SafetyCheck>(m.safety_checks[i]),
+                                               m.safety_values[i]};
+  }
+  p.safety.stop_cause = m.safety_stop_cause;
+  p.safety.reset_epoch = m.safety_reset_epoch;
 }
 
 MasterOffer master_offer(const CommandMsg& m) noexcept {

@@ -1,39 +1,30 @@
 #pragma once
-/// \file The remote side of the split loop: the interaction (admittance) controller, the safety
-/// force check and the remote robot, stepped once per remote tick on the newest master packet.
-/// Used in-process by the local link and by the `--role remote` server. step() is noexcept and
-/// allocation-free.
+/// \file The remote side of the split loop: the interaction (admittance) controller, the remote
+/// safety half, the passivity port and the remote robot, stepped once per remote tick on the
+/// newest master packet. It always owns them, whether the local link steps it in the master's
+/// process or the `--role remote` server over DDS. step() is noexcept and allocation-free.
 #include <cstdint>
 #include <memory>
 #include <string>
 
 #include "teleop/core/passivity.h"
-#include "teleop/core/safety_supervisor.h"
+#include "teleop/core/remote_safety.h"
+#include "teleop/engine/link_supervisor.h"
 #include "teleop/engine/remote_link.h"
 
 namespace teleop {
 
-/// Link-supervision thresholds shared by both sides (scenario `transport.supervision.*`).
-struct SupervisionParams {
-  int stale_periods = 3;       ///< older than this many periods: zero force / hold the reference
-  int stop_misses = 20;        ///< more consecutive misses: controlled stop
-  int disconnect_ticks = 200;  ///< no fresh sample for longer: disconnected
-  /// Reads `transport.supervision.*` from the resolved transport section at `rate_hz`.
-  static SupervisionParams from(const ParamValues& transport, int rate_hz);
-};
-
 /// Controller + safety + robot, fed by master packets.
 class RemoteEndpoint {
  public:
-  /// Borrows blocks and the safety supervisor's state owned elsewhere (the in-process Session,
-  /// which calls SafetySupervisor::begin_tick and drains the events; the endpoint runs the
-  /// remote-side checks: F/T sanity, force limit, protective hold, command checks).
-  /// `passivity` is the remote port's scheme (tdpa: the reference is energy-limited).
-  RemoteEndpoint(Controller& controller, Remote& remote, const SafetySupervisor::Params& safety,
-                 SafetySupervisor::State& safety_state, const SupervisionParams& sup,
-                 const Passivity::Params& passivity = {}) noexcept;
-  /// Creates its own controller and remote from `scenario` (the remote server). Throws
-  /// ScenarioError naming the section when a factory rejects its parameters.
+  /// Takes `controller` and `remote` (the robot, with any fault decorators already around it)
+  /// and configures its safety half and passivity port from `safety` and `passivity`.
+  RemoteEndpoint(std::unique_ptr<Controller> controller, std::unique_ptr<Remote> remote,
+                 const SafetySupervisor::Params& safety, const SupervisionParams& sup,
+                 const Passivity::Params& passivity = {});
+  /// Creates the controller, the remote (wrapped with the scenario's remote faults), the safety
+  /// half and the passivity port of `scenario`. Throws ScenarioError naming the section when a
+  /// factory or a section rejects its parameters.
   static std::unique_ptr<RemoteEndpoint> create(const Scenario& scenario,
                                                 const BlockRegistry& registry,
                                                 const std::string& resource_dir);
@@ -49,21 +40,20 @@ class RemoteEndpoint {
   std::int64_t bad_packets() const noexcept { return bad_; }
   /// True while in controlled stop (until the master re-engages).
   bool stopped() const noexcept { return stopped_; }
-  /// The safety supervisor's state (the remote-side checks' latches and this tick's events).
-  const SafetySupervisor::State& safety_state() const noexcept { return *safety_s_; }
+  /// The remote safety half's checks (latches and this tick's events).
+  const SafetySupervisor::State& safety_state() const noexcept { return safety_s_.checks; }
+  /// The remote safety half's report (what the master receives).
+  const SafetyReport& safety_report() const noexcept { return safety_s_.report; }
   /// Ticks since the last accepted master packet.
   std::int64_t age() const noexcept { return age_; }
   /// The remote port's passivity books (tdpa).
   const Passivity::State& passivity_state() const noexcept { return pass_s_; }
 
  private:
-  std::unique_ptr<Controller> own_controller_;
-  std::unique_ptr<Remote> own_remote_;
-  Controller* controller_;
-  Remote* remote_;
-  std::unique_ptr<SafetySupervisor::State> own_safety_;  ///< the server's own; else borrowed
+  std::unique_ptr<Controller> controller_;
+  std::unique_ptr<Remote> remote_;
   SafetySupervisor::Params safety_p_;
-  SafetySupervisor::State* safety_s_;
+  RemoteSafety::State safety_s_;
   SupervisionParams sup_;
   RemoteState state_;
   ControllerOutputs ctrl_;
@@ -80,9 +70,6 @@ class RemoteEndpoint {
   /// False until an engaged command of the current epoch arrives: a remote (re)started under a
   /// master holds its own pose, not a reference the master computed for another robot.
   bool aligned_ = false;
-  std::uint32_t safety_events_ = 0;  ///< own supervisor's events so far (RemotePacket field)
-  std::uint8_t safety_check_ = 0;
-  double safety_value_ = 0.0;
   Pose hold_;  ///< the robot's pose at the first command, held while not aligned
   Passivity::Params pass_p_;
   Passivity::State pass_s_;

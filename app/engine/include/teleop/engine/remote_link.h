@@ -12,6 +12,7 @@
 
 #include "teleop/core/blocks.h"
 #include "teleop/core/param.h"
+#include "teleop/core/remote_safety.h"
 
 namespace teleop {
 
@@ -30,6 +31,10 @@ struct MasterPacket {
   /// Passivity (tdpa): cumulative energy that entered the network at the master port (J, >= 0;
   /// cumulative so a lost packet costs nothing). 0 when passivity is off.
   double energy_in = 0.0;
+  /// The master's latched protective stop (SafetyCheck, 0: none): the remote holds too.
+  std::uint8_t safety_stop = 0;
+  /// +1 per operator safety reset: the remote clears its latches on a change.
+  std::uint32_t safety_reset_epoch = 0;
 };
 
 /// Remote -> master, once per remote tick.
@@ -48,12 +53,9 @@ struct RemotePacket {
   double energy_in = 0.0;    ///< energy that entered the network at the remote port (>= 0)
   double energy_obs = 0.0;   ///< the remote observer: kappa * master input received - output
   double energy_diss = 0.0;  ///< energy the remote passivity controller withheld (>= 0)
-  /// The remote's own safety events, for a master in another process (in process the session
-  /// drains the shared supervisor instead). Cumulative, so a lost packet delays an event, it
-  /// never loses it; several events between two received packets arrive as the newest one.
-  std::uint32_t safety_event_count = 0;  ///< remote safety events so far
-  std::uint8_t safety_check = 0;         ///< SafetyCheck of the newest one (0: none yet)
-  double safety_value = 0.0;             ///< its value (N, s, ...)
+  /// The remote safety half's events and stop (remote_safety.h), in every packet and both
+  /// transports: the master logs the events and mirrors the stop.
+  SafetyReport safety;
 };
 
 /// Bits of RemotePacket::status.
@@ -118,6 +120,9 @@ inline constexpr double kMaxPacketEnergy = 1e6;
 /// (energies must be finite, the cumulative ones in [0, kMaxPacketEnergy]).
 bool plausible(const MasterPacket& p) noexcept;
 bool plausible(const RemotePacket& p) noexcept;
+/// The safety report alone (known checks, finite values): a packet whose state is dropped as
+/// implausible still delivers it, since a remote stop must reach the master (fail-safe).
+bool plausible(const SafetyReport& r) noexcept;
 
 /// Creates a link for a scenario whose transport plugin is not `local` (registered by the
 /// library that implements it, e.g. app/net for `dds`).

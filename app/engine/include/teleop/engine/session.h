@@ -1,27 +1,23 @@
 #pragma once
-/// \file A teleoperation session: the blocks of one scenario wired into the tick
-///   read device -> map -> filter -> control -> remote -> feedback -> write device
-/// with the safety checks, contact classification and metrics. tick() is noexcept and does not
-/// allocate; construction instantiates the blocks (and may throw ScenarioError).
-#include <array>
+/// \file A teleoperation session: a thin composition of the two sides of the split loop,
+///   master command (master_station.h) -> link (local or dds) -> remote tick
+///   (remote_endpoint.h, behind the link) -> master render
+/// with the link supervision (link_supervisor.h), the event log (event_log.h), injected-fault
+/// events, the run's outcome and metrics. tick() is noexcept and does not allocate;
+/// construction instantiates the blocks (and may throw ScenarioError).
 #include <cstdint>
-#include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
-#include "teleop/core/blocks.h"
 #include "teleop/core/clock.h"
-#include "teleop/core/contact_classifier.h"
-#include "teleop/core/mapping.h"
-#include "teleop/core/orientation_filter.h"
-#include "teleop/core/passivity.h"
-#include "teleop/core/safety_supervisor.h"
 #include "teleop/core/teleop_modes.h"
-#include "teleop/core/tremor_filter.h"
+#include "teleop/engine/event_log.h"
 #include "teleop/engine/fault_injection.h"
+#include "teleop/engine/link_supervisor.h"
+#include "teleop/engine/master_station.h"
 #include "teleop/engine/metrics.h"
 #include "teleop/engine/registry.h"
-#include "teleop/engine/remote_endpoint.h"
 #include "teleop/engine/remote_link.h"
 #include "teleop/engine/scenario.h"
 #include "teleop/engine/tick_record.h"
@@ -32,25 +28,6 @@ namespace teleop {
 enum class Outcome { kRunning, kSuccess, kSafetyStop, kChalkBroken, kInterrupted };
 /// "running", "success", "safety_stop", "chalk_broken", "interrupted".
 const char* to_string(Outcome o) noexcept;
-
-/// One safety/session event (kept in a fixed-size buffer; the writer turns it into JSON).
-struct SessionEventRecord {
-  std::int64_t tick = 0;
-  std::uint32_t kind = 0;  ///< one RemoteEvent or SessionEvent bit
-  double value = 0.0;      ///< e.g. the force that tripped a limit
-  /// For safety kinds the SafetyCheck, for fault kinds the FaultKind; 0 otherwise.
-  std::uint8_t detail = 0;
-  /// 1 + the index of the event's text (Session::event_text), 0 when it has none.
-  std::uint8_t text = 0;
-};
-
-/// Passivity figures of a run (metrics.json when passivity is on).
-struct PassivitySummary {
-  double min_e_obs = 0.0;         ///< lowest master observer energy (J)
-  double e_diss = 0.0;            ///< total energy dissipated by the master controller (J)
-  double min_e_obs_remote = 0.0;  ///< tdpa: lowest remote observer energy received (J)
-  double e_diss_remote = 0.0;     ///< tdpa: total energy the remote controller withheld (J)
-};
 
 /// The blocks of one run and their wiring.
 class Session {
@@ -88,17 +65,20 @@ class Session {
   /// continues if its duration is not reached, the controller restarts at the measured pose and
   /// the operator has to re-engage. Records a safety_reset event.
   void reset_safety() noexcept;
-  /// The safety supervisor's parameters and state (faults latched, limits active).
-  const SafetySupervisor::Params& safety_params() const noexcept { return safety_p_; }
-  const SafetySupervisor::State& safety_state() const noexcept { return safety_s_; }
+  /// The master safety half's parameters and state (faults latched here or mirrored from the
+  /// remote, limits active).
+  const SafetySupervisor::Params& safety_params() const noexcept { return master_.safety_params(); }
+  const MasterSafety::State& safety_state() const noexcept { return master_.safety_state(); }
   /// The mapping's parameters and state (start offsets once engaged).
-  const StylusMapping::Params& mapping_params() const noexcept { return mapping_p_; }
-  const StylusMapping::State& mapping_state() const noexcept { return mapping_s_; }
+  const StylusMapping::Params& mapping_params() const noexcept { return master_.mapping_params(); }
+  const StylusMapping::State& mapping_state() const noexcept { return master_.mapping_state(); }
+  /// The master side (device, mapping, filters, feedback, master safety half).
+  const MasterStation& master() const noexcept { return master_; }
 
   /// The operator's teleop modes (the `teleop:` section, or the last set_teleop()).
-  const TeleopModes::Params& teleop_params() const noexcept { return teleop_p_; }
+  const TeleopModes::Params& teleop_params() const noexcept { return master_.teleop_params(); }
   /// Clutched / aligning / following, after the last tick.
-  TeleopPhase teleop_phase() const noexcept { return teleop_s_.phase; }
+  TeleopPhase teleop_phase() const noexcept { return master_.teleop_state().phase; }
   /// Replaces the teleop modes between two ticks (motion scale, locks, feedback scale, gate):
   /// re-anchors the scale and locks at the current pose (no jump) and logs a teleop_settings
   /// event (value: the motion scale) on the next tick.
@@ -108,108 +88,59 @@ class Session {
   void initial_record(TickRecord& out) const noexcept;
 
   /// Events so far (at most kMaxEvents; `events_dropped()` counts the rest).
-  static constexpr int kMaxEvents = 4096;
-  int event_count() const noexcept { return event_count_; }
-  const SessionEventRecord& event(int i) const noexcept { return events_[static_cast<size_t>(i)]; }
-  std::int64_t events_dropped() const noexcept { return events_dropped_; }
+  static constexpr int kMaxEvents = EventLog::kMaxEvents;
+  int event_count() const noexcept { return log_.count(); }
+  const SessionEventRecord& event(int i) const noexcept { return log_.at(i); }
+  std::int64_t events_dropped() const noexcept { return log_.dropped(); }
   /// The text of event `i` ("" when it has none): a device's own error text (device_error).
-  const char* event_text(int i) const noexcept;
+  const char* event_text(int i) const noexcept { return log_.text(i); }
   /// Distinct event texts kept per run; later ones are logged without text.
-  static constexpr int kMaxTexts = 32;
+  static constexpr int kMaxTexts = EventLog::kMaxTexts;
+  /// The event log.
+  const EventLog& events() const noexcept { return log_; }
   /// True when the device is hardware moved in real time (Device::live()).
-  bool live_device() const noexcept { return device_->live(); }
+  bool live_device() const noexcept { return master_.device().live(); }
 
   /// The master <-> remote link (transport `local` or a registered one such as `dds`).
   const RemoteLink& link() const noexcept { return *link_; }
   /// Remote packets the master dropped as non-finite or out of range.
-  std::int64_t link_bad_packets() const noexcept { return link_bad_; }
+  std::int64_t link_bad_packets() const noexcept { return supervisor_.bad_packets(); }
   /// Ticks since the last fresh remote packet (0 when it arrived this tick).
-  std::int64_t link_age() const noexcept { return link_age_; }
+  std::int64_t link_age() const noexcept { return supervisor_.age(); }
+  /// The master's link watchdog.
+  const LinkSupervisor& link_supervisor() const noexcept { return supervisor_; }
 
   /// The master port's passivity parameters (mode kOff unless the scenario turns it on).
-  const Passivity::Params& passivity_params() const noexcept { return pass_p_; }
+  const Passivity::Params& passivity_params() const noexcept { return master_.passivity_params(); }
   /// The master port's energy books.
-  const Passivity::State& passivity_state() const noexcept { return pass_s_; }
+  const Passivity::State& passivity_state() const noexcept { return master_.passivity_state(); }
   /// Lowest observer energies and total dissipation so far.
-  const PassivitySummary& passivity_summary() const noexcept { return pass_sum_; }
+  const PassivitySummary& passivity_summary() const noexcept { return master_.passivity_summary(); }
   /// The feedback's energy tank (FeedbackOutputs::energy_tank_J): the last and the lowest
   /// level so far (J); NaN when the feedback has no tank.
-  double tank_energy() const noexcept { return tank_J_; }
-  double tank_min_energy() const noexcept { return tank_min_J_; }
+  double tank_energy() const noexcept { return master_.tank_energy(); }
+  double tank_min_energy() const noexcept { return master_.tank_min_energy(); }
 
  private:
-  void record_event(std::uint32_t kind, double value, std::uint8_t detail = 0,
-                    std::uint8_t text = 0) noexcept;
-  /// Logs the device's error text once per new text (after an invalid sample).
-  void note_device_error(std::uint32_t& events) noexcept;
-  /// Moves the supervisor's events of this tick into the event buffer; returns their bits.
-  std::uint32_t drain_safety_events() noexcept;
   /// Records the start and end of injected faults at tick `k`.
   std::uint32_t record_fault_events(std::int64_t k) noexcept;
 
   Scenario scenario_;
   TickClock clock_;
-  std::unique_ptr<Device> device_;
-  std::unique_ptr<Controller> controller_;
-  std::unique_ptr<Feedback> feedback_;
-  std::unique_ptr<Remote> remote_;
-  StylusMapping::Params mapping_p_;
-  StylusMapping::State mapping_s_;
-  TremorFilter::Params filter_p_;
-  TremorFilter::State pos_filter_s_;
-  OrientationFilter::State rot_filter_s_;
-  ContactClassifier::Params contact_p_;
-  ContactClassifier::State contact_s_;
-  SafetySupervisor::Params safety_p_;
-  SafetySupervisor::State safety_s_;
   FaultPlan faults_;
+  EventLog log_;
+  MasterStation master_;
+  std::unique_ptr<RemoteLink> link_;
+  LinkSupervisor supervisor_;
   MetricsAccumulator metrics_;
-  TeleopModes::Params teleop_p_;
-  TeleopModes::State teleop_s_;
-  std::uint32_t pending_events_ = 0;  ///< event bits raised between ticks (set_teleop)
-
-  DeviceSample last_sample_;
-  RemoteState remote_state_;
-  ControllerOutputs ctrl_out_;
-  Vec3 last_force_cmd_ = Vec3::Zero();
+  MasterPacket cmd_;
+  RemotePacket reply_;
   Outcome outcome_ = Outcome::kRunning;
   std::int64_t next_tick_ = 0;
   std::int64_t total_ticks_ = 0;
-  std::array<SessionEventRecord, kMaxEvents> events_{};
-  int event_count_ = 0;
-  std::int64_t events_dropped_ = 0;
   std::uint32_t latched_remote_events_ = 0;
-  std::uint32_t remote_safety_seen_ = 0;  ///< a remote process's safety events logged so far
   std::vector<IntendedStroke> intended_;
   std::vector<DeviceTrait> traits_;
-  using EventText = std::array<char, 160>;
-  std::array<EventText, kMaxTexts> texts_{};
-  int text_count_ = 0;
-  EventText last_device_error_{};  ///< the device error logged last ("" after a valid sample)
-
-  // Master <-> remote link (remote_link.h) and its supervision on the master side.
-  void supervise_link(bool fresh, std::uint32_t& events) noexcept;
-  std::unique_ptr<RemoteEndpoint> endpoint_;
-  std::unique_ptr<RemoteLink> link_;
-  SupervisionParams link_sup_;
-  MasterPacket link_cmd_;
-  RemotePacket link_reply_;
-  std::uint32_t engage_epoch_ = 0;
-  std::int64_t link_age_ = 0;
-  std::int64_t link_bad_ = 0;
-  std::uint32_t link_flags_ = 0;  ///< latched LinkEvent bits of the current outage
-  bool link_block_ = false;       ///< after a controlled stop: engaged input forced off
-  bool link_up_ = false;          ///< a remote packet arrived at least once
-
-  // Time-domain passivity, master port (passivity.h); the remote port is in RemoteEndpoint.
-  void step_passivity(bool fresh, FeedbackOutputs& fout, TickRecord& out) noexcept;
-  Passivity::Params pass_p_;
-  Passivity::State pass_s_;
-  Vec3 last_rendered_ = Vec3::Zero();  ///< force written to the device last tick
-  double remote_e_obs_ = 0.0, remote_e_diss_ = 0.0;
-  PassivitySummary pass_sum_;
-  double tank_J_ = std::numeric_limits<double>::quiet_NaN();
-  double tank_min_J_ = std::numeric_limits<double>::quiet_NaN();
 };
 
 }  // namespace teleop
