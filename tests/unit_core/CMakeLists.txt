@@ -6,6 +6,7 @@ add_executable(unit_core_tests
   spsc_ring_test.cpp
   param_test.cpp
   safety_supervisor_test.cpp
+  safety_halves_test.cpp
   passivity_test.cpp
   teleop_modes_test.cpp
   enum_names_test.cpp)

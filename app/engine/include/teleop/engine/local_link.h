@@ -1,7 +1,10 @@
 #pragma once
-/// \file The `local` transport: the remote endpoint runs in the master's process, in the same
-/// tick, behind two emulated channels (channel.h). With an ideal channel it reproduces the
-/// single-process loop bit for bit.
+/// \file The `local` transport: the link owns a remote endpoint (the same one the DDS remote
+/// server runs) and steps it in the master's process, in the same tick, behind two emulated
+/// channels (channel.h). With an ideal channel it reproduces the single-process loop bit for bit.
+#include <memory>
+#include <string>
+
 #include "teleop/engine/channel.h"
 #include "teleop/engine/registry.h"
 #include "teleop/engine/remote_endpoint.h"
@@ -13,29 +16,30 @@ namespace teleop {
 /// `to_remote` selects the master -> remote direction.
 ChannelParams channel_params(const ParamValues& transport, int rate_hz, bool to_remote);
 
-/// The registry entry of the built-in `local` transport: its factory builds the remote's own
-/// blocks from the scenario (RemoteEndpoint::create) behind the scenario's emulated channels.
+/// The registry entry of the built-in `local` transport (BlockRegistry adds it).
 BlockInfo local_transport_info();
-/// Factory of the `local` transport (TransportFactoryFn).
+/// Factory of the `local` transport (TransportFactoryFn): LocalLink::create.
 std::unique_ptr<RemoteLink> make_local_link(const Scenario& scenario, const TransportContext& ctx);
 
 /// In-process link through emulated channels.
 class LocalLink final : public RemoteLink {
  public:
-  /// `seed` derives both directions' random streams.
-  LocalLink(RemoteEndpoint& endpoint, const ChannelParams& to_remote,
-            const ChannelParams& to_master, std::uint64_t seed);
-  /// The same, owning `endpoint` (the registry's `local` transport).
+  /// Steps `endpoint`; `seed` derives both directions' random streams.
   LocalLink(std::unique_ptr<RemoteEndpoint> endpoint, const ChannelParams& to_remote,
             const ChannelParams& to_master, std::uint64_t seed);
-  void initial_state(RemoteState& out) override { endpoint_.initial_state(out); }
+  /// The link of `scenario`: its remote endpoint (RemoteEndpoint::create) behind the channels
+  /// of its `transport:` section. Throws ScenarioError like RemoteEndpoint::create.
+  static std::unique_ptr<LocalLink> create(const Scenario& scenario, const BlockRegistry& registry,
+                                           const std::string& resource_dir);
+  void initial_state(RemoteState& out) override { endpoint_->initial_state(out); }
   bool exchange(std::int64_t tick, const MasterPacket& cmd, RemotePacket& reply) noexcept override;
   LinkStats stats() const noexcept override;
   const char* name() const noexcept override { return "local"; }
+  /// The remote side this link steps.
+  const RemoteEndpoint& endpoint() const noexcept { return *endpoint_; }
 
  private:
-  std::unique_ptr<RemoteEndpoint> owned_;  // null when the endpoint is borrowed
-  RemoteEndpoint& endpoint_;
+  std::unique_ptr<RemoteEndpoint> endpoint_;
   Channel<MasterPacket> up_;
   Channel<RemotePacket> down_;
   MasterPacket in_;
