@@ -5,6 +5,7 @@ add_library(teleop_engine STATIC
   src/remote_query.cpp
   src/scenario_loader.cpp
   src/scenario_writer.cpp
+  src/scenario_sections.cpp
   src/session.cpp
   src/remote_link.cpp
   src/remote_endpoint.cpp
@@ -13,6 +14,7 @@ add_library(teleop_engine STATIC
   src/metrics.cpp
   src/handwriting.cpp
   src/run_writer.cpp
+  src/tick_fields.cpp
   src/async_writer.cpp
 )
 target_include_directories(teleop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

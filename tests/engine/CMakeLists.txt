@@ -5,6 +5,7 @@ add_executable(engine_tests
   safety_session_test.cpp
   replay_csv_test.cpp
   run_writer_test.cpp
+  tick_fields_test.cpp
   metrics_test.cpp
   teleop_session_test.cpp
   fuzz_regression_test.cpp)

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "teleop/engine/remote_link.h"
+#include "teleop/engine/tick_fields.h"
 
 namespace fs = std::filesystem;
 
@@ -28,23 +29,6 @@ void write_text(const fs::path& path, const std::string& text) {
   out << text;
   out.close();
   if (!out) throw std::runtime_error(path.string() + ": cannot write");
-}
-
-std::string json_string(const std::string& s) {
-  std::string o = "\"";
-  for (char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else {
-      o += c;
-    }
-  }
-  return o + "\"";
 }
 
 const char* event_name(std::uint32_t kind) {
@@ -126,22 +110,14 @@ const char* event_action(const SessionEventRecord& e) {
 }
 }  // namespace
 
-const std::vector<std::string>& log_columns() {
-  static const std::vector<std::string> cols = {
-      "t",     "stylus_x", "stylus_y", "stylus_z", "p_h_x",         "p_h_y",   "p_h_z",  "p_d_x",
-      "p_d_y", "p_d_z",    "p_c_x",    "p_c_y",    "p_c_z",         "p_ee_x",  "p_ee_y", "p_ee_z",
-      "f_e_x", "f_e_y",    "f_e_z",    "f_ee_x",   "f_ee_y",        "f_ee_z",  "f_h_x",  "f_h_y",
-      "f_h_z", "sat_x",    "sat_y",    "sat_z",    "contact_state", "engaged", "events"};
+std::vector<std::string> log_columns(bool passivity, bool tank) {
+  std::vector<std::string> cols;
+  for (const TickField& f : tick_fields()) {
+    if (!f.in(kInLog) && !(passivity && f.in(kInLogPassivity)) && !(tank && f.in(kInLogTank)))
+      continue;
+    for (std::string& c : log_column_names(f)) cols.push_back(std::move(c));
+  }
   return cols;
-}
-
-const std::vector<std::string>& log_columns(bool passivity) {
-  static const std::vector<std::string> with = [] {
-    std::vector<std::string> c = log_columns();
-    for (const char* n : kPassivityColumns) c.emplace_back(n);
-    return c;
-  }();
-  return passivity ? with : log_columns();
 }
 
 static bool passivity_on(const Scenario& s) {
@@ -156,9 +132,34 @@ static bool tank_on(const Scenario& s) {
          v.flag("tank.enabled");
 }
 
-static std::string log_header(const Scenario& s) {
-  std::string h = join(log_columns(passivity_on(s)));
-  return tank_on(s) ? h + ",tank_J" : h;
+// The log.csv cells of one row: every component of the fields log_columns() names, in order.
+static std::vector<RunWriter::LogCell> log_cells(bool passivity, bool tank) {
+  std::vector<RunWriter::LogCell> cells;
+  for (const TickField& f : tick_fields()) {
+    if (!f.in(kInLog) && !(passivity && f.in(kInLogPassivity)) && !(tank && f.in(kInLogTank)))
+      continue;
+    for (size_t c = 0; c < f.count; ++c) cells.push_back({&f, c});
+  }
+  return cells;
+}
+
+std::string json_quote(const std::string& s, bool short_newline) {
+  std::string o = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') {
+      o += '\\';
+      o += c;
+    } else if (c == '\n' && short_newline) {
+      o += "\\n";
+    } else if (static_cast<unsigned char>(c) < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      o += buf;
+    } else {
+      o += c;
+    }
+  }
+  return o + "\"";
 }
 
 CsvFile::CsvFile(const std::string& path, const std::string& header)
@@ -249,10 +250,10 @@ RunWriter::RunWriter(const std::string& out_dir, const Scenario& scenario, LogOp
           throw std::runtime_error(out_dir + ": cannot create output directory: " + ec.message());
         return out_dir;
       }()),
-      passivity_(passivity_on(scenario)),
       decimation_(std::max(1, options.decimation)),
-      tank_(tank_on(scenario)),
-      log_((fs::path(dir_) / "log.csv").string(), log_header(scenario)),
+      cells_(log_cells(passivity_on(scenario), tank_on(scenario))),
+      log_((fs::path(dir_) / "log.csv").string(),
+           join(log_columns(passivity_on(scenario), tank_on(scenario)))),
       trace_((fs::path(dir_) / "trace.csv").string(), "t,x,y,normal_force_N") {
   write_text(fs::path(dir_) / "scenario.resolved.yaml", to_yaml(scenario));
 }
@@ -261,18 +262,15 @@ void RunWriter::add(const TickRecord& r) noexcept {
   handwriting_.add(r);
   if (sink_ != nullptr) sink_->add(r);
   if (ticks_++ % decimation_ != 0) return;
-  log_.number(r.t);
-  for (const V3* v : {&r.stylus, &r.p_h, &r.p_d, &r.p_c, &r.p_ee, &r.f_e, &r.f_ee, &r.f_h})
-    for (double x : *v) log_.number(x);
-  for (auto s : r.sat) log_.integer(s);
-  log_.integer(r.contact_state);
-  log_.integer(r.engaged);
-  log_.integer(r.events, !passivity_ && !tank_);
-  if (passivity_) {
-    for (double x : {r.e_in, r.e_out, r.e_obs, r.e_diss, r.alpha, r.e_obs_remote}) log_.number(x);
-    log_.number(r.e_diss_remote, !tank_);
+  for (size_t i = 0; i < cells_.size(); ++i) {
+    const LogCell& cell = cells_[i];
+    const double x = tick_value(r, *cell.field, cell.component);
+    const bool last = i + 1 == cells_.size();
+    if (cell.field->type == FieldType::kF64)
+      log_.number(x, last);
+    else
+      log_.integer(static_cast<long long>(x), last);
   }
-  if (tank_) log_.number(r.tank_J, true);
   if (r.normal_force > kTraceForceThreshold) {
     trace_.number(r.t);
     trace_.number(r.tip_surface[0]);
@@ -281,65 +279,89 @@ void RunWriter::add(const TickRecord& r) noexcept {
   }
 }
 
-std::string metrics_json(const Session& session, double wall_seconds,
-                         const HandwritingSummary* hw) {
+RunMetrics run_metrics(const Session& session, double wall_seconds, const HandwritingSummary* hw) {
   const MetricsSummary m = session.metrics().summary();
   const double sim = static_cast<double>(session.ticks_done()) / session.scenario().rate_hz;
-  std::string s = "{\n";
-  auto field = [&s](const char* k, const std::string& v, bool last = false) {
-    s += "  \"" + std::string(k) + "\": " + v + (last ? "\n" : ",\n");
+  RunMetrics out;
+  auto text = [&out](const char* k, const std::string& v) {
+    out.push_back({k, json_quote(v), std::nullopt, false, {}});
   };
-  auto num = [](double x) { return std::isfinite(x) ? format_double(x) : std::string("null"); };
-  field("scenario", json_string(session.scenario().name));
-  field("outcome", json_string(to_string(session.outcome())));
-  field("seed", std::to_string(session.scenario().seed));
-  field("sim_seconds", num(sim));
-  field("wall_seconds", num(wall_seconds));
-  field("real_time_factor", num(wall_seconds > 0 ? sim / wall_seconds : 0.0));
-  field("ticks", std::to_string(session.ticks_done()));
-  field("contact_samples", std::to_string(m.contact_samples));
-  field("mean_force_N", num(m.mean_force_N));
-  field("peak_force_N", num(m.peak_force_N));
-  field("md_N", num(m.md_N));
-  field("delta_fmax_N", num(m.delta_fmax_N));
-  field("execution_mean_force_N", num(m.execution_mean_force_N));
-  field("execution_md_N", num(m.execution_md_N));
-  field("human_mean_N", num(session.metrics().config().human_mean_N));
-  field("human_peak_N", num(session.metrics().config().human_peak_N));
-  field("max_force_norm_N", num(m.max_force_norm_N));
-  field("max_rendered_force_N", num(m.max_rendered_N));
-  field("mean_rendered_force_in_contact_N", num(m.mean_rendered_contact_N));
-  field("saturation_activations", std::to_string(m.saturation_activations));
+  auto num = [&out](const char* k, double x) { out.push_back(metric_number(k, x)); };
+  auto count = [&out](const char* k, long long n) {
+    out.push_back({k, std::to_string(n), static_cast<double>(n), true, {}});
+  };
+  text("scenario", session.scenario().name);
+  text("outcome", to_string(session.outcome()));
+  out.push_back({"seed",
+                 std::to_string(session.scenario().seed),
+                 static_cast<double>(session.scenario().seed),
+                 true,
+                 {}});
+  num("sim_seconds", sim);
+  num("wall_seconds", wall_seconds);
+  num("real_time_factor", wall_seconds > 0 ? sim / wall_seconds : 0.0);
+  count("ticks", session.ticks_done());
+  count("contact_samples", m.contact_samples);
+  num("mean_force_N", m.mean_force_N);
+  num("peak_force_N", m.peak_force_N);
+  num("md_N", m.md_N);
+  num("delta_fmax_N", m.delta_fmax_N);
+  num("execution_mean_force_N", m.execution_mean_force_N);
+  num("execution_md_N", m.execution_md_N);
+  num("human_mean_N", session.metrics().config().human_mean_N);
+  num("human_peak_N", session.metrics().config().human_peak_N);
+  num("max_force_norm_N", m.max_force_norm_N);
+  num("max_rendered_force_N", m.max_rendered_N);
+  num("mean_rendered_force_in_contact_N", m.mean_rendered_contact_N);
+  count("saturation_activations", m.saturation_activations);
   if (session.passivity_params().mode != Passivity::Mode::kOff) {
     const PassivitySummary& ps = session.passivity_summary();
-    field("passivity_mode", json_string(Passivity::to_string(session.passivity_params().mode)));
-    field("passivity_min_E_obs_J", num(ps.min_e_obs));
-    field("passivity_E_diss_J", num(ps.e_diss));
-    field("passivity_E_in_J", num(session.passivity_state().e_in));
-    field("passivity_E_out_J", num(session.passivity_state().e_out));
-    field("passivity_min_E_obs_remote_J", num(ps.min_e_obs_remote));
-    field("passivity_E_diss_remote_J", num(ps.e_diss_remote));
+    text("passivity_mode", Passivity::to_string(session.passivity_params().mode));
+    num("passivity_min_E_obs_J", ps.min_e_obs);
+    num("passivity_E_diss_J", ps.e_diss);
+    num("passivity_E_in_J", session.passivity_state().e_in);
+    num("passivity_E_out_J", session.passivity_state().e_out);
+    num("passivity_min_E_obs_remote_J", ps.min_e_obs_remote);
+    num("passivity_E_diss_remote_J", ps.e_diss_remote);
   }
   if (std::isfinite(session.tank_energy())) {  // the feedback's energy tank (scenario D)
-    field("tank_min_J", num(session.tank_min_energy()));
-    field("tank_final_J", num(session.tank_energy()));
+    num("tank_min_J", session.tank_min_energy());
+    num("tank_final_J", session.tank_energy());
   }
   if (hw != nullptr && hw->available) {
-    field("hw_intended_strokes", std::to_string(hw->intended_strokes));
-    field("hw_written_segments", std::to_string(hw->written_segments));
-    field("hw_stroke_breaks", std::to_string(hw->stroke_breaks));
-    field("hw_rms_distance_m", num(hw->rms_distance_m));
-    field("hw_coverage", num(hw->coverage));
-    field("hw_height_width_ratio", num(hw->height_width_ratio));
-    field("hw_intended_height_width_ratio", num(hw->intended_height_width_ratio));
+    count("hw_intended_strokes", hw->intended_strokes);
+    count("hw_written_segments", hw->written_segments);
+    count("hw_stroke_breaks", hw->stroke_breaks);
+    num("hw_rms_distance_m", hw->rms_distance_m);
+    num("hw_coverage", hw->coverage);
+    num("hw_height_width_ratio", hw->height_width_ratio);
+    num("hw_intended_height_width_ratio", hw->intended_height_width_ratio);
   }
   if (!session.device_traits().empty()) {  // the operator of this trial
-    std::string t = "{";
-    for (const DeviceTrait& d : session.device_traits())
-      t += (t.size() > 1 ? ", " : "") + json_string(d.name) + ": " + num(d.value);
-    field("traits", t + "}");
+    RunMetric traits{"traits", "{", std::nullopt, false, {}};
+    for (const DeviceTrait& d : session.device_traits()) {
+      traits.members.push_back(metric_number(d.name, d.value));
+      traits.json += (traits.json.size() > 1 ? ", " : "") + json_quote(d.name) + ": " +
+                     traits.members.back().json;
+    }
+    traits.json += "}";
+    out.push_back(std::move(traits));
   }
-  field("events", std::to_string(session.event_count() + session.events_dropped()), true);
+  count("events", session.event_count() + session.events_dropped());
+  return out;
+}
+
+RunMetric metric_number(const std::string& key, double x) {
+  if (!std::isfinite(x)) return {key, "null", std::nullopt, true, {}};
+  return {key, format_double(x), x, true, {}};
+}
+
+std::string metrics_json(const RunMetrics& metrics) {
+  std::string s = "{\n";
+  for (size_t i = 0; i < metrics.size(); ++i) {
+    s += "  " + json_quote(metrics[i].key) + ": " + metrics[i].json +
+         (i + 1 == metrics.size() ? "\n" : ",\n");
+  }
   return s + "}\n";
 }
 
@@ -352,19 +374,19 @@ void RunWriter::finish(const Session& session, double wall_seconds) {
   trace_.close();
   std::string events;
   for (const auto& [key, text] : notes_) {
-    events += "{\"t\": 0, \"tick\": 0, \"kind\": " + json_string(key) +
-              ", \"value\": 0, \"action\": " + json_string(text) + "}\n";
+    events += "{\"t\": 0, \"tick\": 0, \"kind\": " + json_quote(key) +
+              ", \"value\": 0, \"action\": " + json_quote(text) + "}\n";
   }
   const double dt = 1.0 / session.scenario().rate_hz;
   for (int i = 0; i < session.event_count(); ++i) {
     const SessionEventRecord& e = session.event(i);
     events +=
         "{\"t\": " + format_double(static_cast<double>(e.tick) * dt) +
-        ", \"tick\": " + std::to_string(e.tick) + ", \"kind\": " + json_string(event_name(e.kind)) +
-        ", \"check\": " + json_string(event_detail(e)) + ", \"value\": " + format_double(e.value) +
-        ", \"action\": " + json_string(event_action(e));
+        ", \"tick\": " + std::to_string(e.tick) + ", \"kind\": " + json_quote(event_name(e.kind)) +
+        ", \"check\": " + json_quote(event_detail(e)) + ", \"value\": " + format_double(e.value) +
+        ", \"action\": " + json_quote(event_action(e));
     const std::string text = session.event_text(i);
-    if (!text.empty()) events += ", \"message\": " + json_string(text);
+    if (!text.empty()) events += ", \"message\": " + json_quote(text);
     events += "}\n";
   }
   if (session.events_dropped() > 0) {
@@ -375,12 +397,11 @@ void RunWriter::finish(const Session& session, double wall_seconds) {
   write_text(fs::path(dir_) / "events.jsonl", events);
   const HandwritingSummary hw = handwriting_.summarize(
       session.intended_strokes(), session.mapping_params(), session.mapping_state());
-  std::string metrics = metrics_json(session, wall_seconds, &hw);
-  std::string notes;
+  metrics_ = run_metrics(session, wall_seconds, &hw);
+  auto at = metrics_.end() - 1;  // the notes go before the last entry, "events"
   for (const auto& [key, text] : notes_)
-    notes += "  " + json_string(key) + ": " + json_string(text) + ",\n";
-  metrics.insert(metrics.rfind("  \"events\": "), notes);
-  write_text(fs::path(dir_) / "metrics.json", metrics);
+    at = metrics_.insert(at, RunMetric{key, json_quote(text), std::nullopt, false, {}}) + 1;
+  write_text(fs::path(dir_) / "metrics.json", metrics_json(metrics_));
 }
 
 }  // namespace teleop

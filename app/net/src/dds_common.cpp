@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <memory>
 #include <stdexcept>
+#include <tuple>
 
 #include "teleop/net/dds.h"
 #include "teleop/net/keystore.h"
@@ -206,124 +207,134 @@ namespace {
 char kBase[] = "base";  // robot base frame R_b
 char kTool[] = "tool";  // end-effector / sensor frame R_e
 
-void put(const Vec3& v, geometry_msgs_msg_dds__Vector3_& m) {
-  m.x = v.x(), m.y = v.y(), m.z = v.z();
+using PoseRef = std::tuple<const Vec3&, const Quat&>;  // a position and orientation pair
+using PoseOut = std::tuple<Vec3&, Quat&>;
+
+// Packet -> message copies, one per pair of a field list's entries.
+struct ToMsg {
+  template <typename A, typename B>
+  void operator()(const A& a, B& b) const noexcept {
+    b = static_cast<B>(a);
+  }
+  template <typename A, typename T, size_t N>
+  void operator()(const A& a, T (&b)[N]) const noexcept {
+    static_assert(std::tuple_size_v<A> == N, "array sizes differ");
+    for (size_t i = 0; i < N; ++i) b[i] = a[i];
+  }
+  void operator()(const Vec3& v, geometry_msgs_msg_dds__Vector3_& m) const noexcept {
+    m.x = v.x(), m.y = v.y(), m.z = v.z();
+  }
+  void operator()(const Vec3& v, geometry_msgs_msg_dds__Point_& m) const noexcept {
+    m.x = v.x(), m.y = v.y(), m.z = v.z();
+  }
+  void operator()(PoseRef pq, geometry_msgs_msg_dds__Pose_& m) const noexcept {
+    (*this)(std::get<0>(pq), m.position);
+    const Quat& q = std::get<1>(pq);
+    m.orientation.x = q.x(), m.orientation.y = q.y(), m.orientation.z = q.z(),
+    m.orientation.w = q.w();
+  }
+  void operator()(std::int64_t ns, builtin_interfaces_msg_dds__Time_& m) const noexcept {
+    m = to_time(ns);
+  }
+};
+
+// Message -> packet copies, the inverse of ToMsg.
+struct FromMsg {
+  template <typename A, typename B>
+  void operator()(A& a, const B& b) const noexcept {
+    a = static_cast<A>(b);
+  }
+  template <typename A, typename T, size_t N>
+  void operator()(A& a, const T (&b)[N]) const noexcept {
+    static_assert(std::tuple_size_v<A> == N, "array sizes differ");
+    for (size_t i = 0; i < N; ++i) a[i] = b[i];
+  }
+  void operator()(Vec3& v, const geometry_msgs_msg_dds__Vector3_& m) const noexcept {
+    v = {m.x, m.y, m.z};
+  }
+  void operator()(Vec3& v, const geometry_msgs_msg_dds__Point_& m) const noexcept {
+    v = {m.x, m.y, m.z};
+  }
+  void operator()(PoseOut pq, const geometry_msgs_msg_dds__Pose_& m) const noexcept {
+    (*this)(std::get<0>(pq), m.position);
+    std::get<1>(pq) = Quat(m.orientation.w, m.orientation.x, m.orientation.y, m.orientation.z);
+  }
+  void operator()(std::int64_t& ns, const builtin_interfaces_msg_dds__Time_& m) const noexcept {
+    ns = static_cast<std::int64_t>(m.sec) * 1000000000LL + m.nanosec;
+  }
+};
+
+// The MasterPacket <-> MasterCommand_ field list, for both directions (`copy` is ToMsg or
+// FromMsg; P and M are the packet and the message, one of them const). Not in it: the header
+// (a stamp and frame id derived from the packet, written by to_msg() only) and the binding
+// fields master_id, session_epoch, target, request (session_binding.h).
+template <typename P, typename M, typename Copy>
+void command_fields(P& p, M& m, Copy copy) noexcept {
+  copy(std::tie(p.p_h, p.q_h), m.desired.pose);
+  copy(p.seq, m.seq);
+  copy(p.send_tick, m.send_tick);
+  copy(p.send_time_ns, m.send_time_ns);
+  copy(p.engage_epoch, m.engage_epoch);
+  copy(p.engaged, m.engaged);
+  copy(p.energy_in, m.energy_in);
 }
-void put(const Vec3& v, geometry_msgs_msg_dds__Point_& m) { m.x = v.x(), m.y = v.y(), m.z = v.z(); }
-Vec3 get(const geometry_msgs_msg_dds__Vector3_& m) { return {m.x, m.y, m.z}; }
-Vec3 get(const geometry_msgs_msg_dds__Point_& m) { return {m.x, m.y, m.z}; }
-void put(const Vec3& p, const Quat& q, geometry_msgs_msg_dds__Pose_& m) {
-  put(p, m.position);
-  m.orientation.x = q.x(), m.orientation.y = q.y(), m.orientation.z = q.z(),
-  m.orientation.w = q.w();
-}
-void get(const geometry_msgs_msg_dds__Pose_& m, Vec3& p, Quat& q) {
-  p = get(m.position);
-  q = Quat(m.orientation.w, m.orientation.x, m.orientation.y, m.orientation.z);
+
+// The RemotePacket <-> RemoteFeedback_ field list, as command_fields(). Not in it: the header's
+// frame id (a constant) and the binding fields remote_id, serving_*, rejected_* (set_binding).
+template <typename P, typename M, typename Copy>
+void feedback_fields(P& p, M& m, Copy copy) noexcept {
+  auto& c = p.ctrl;
+  auto& s = p.state;
+  copy(p.send_time_ns, m.header.stamp);
+  copy(p.seq, m.seq);
+  copy(p.master_seq, m.master_seq);
+  copy(p.send_tick, m.send_tick);
+  copy(p.master_send_time_ns, m.master_send_time_ns);
+  copy(std::tie(s.ee.p, s.ee.q), m.measured);
+  copy(std::tie(c.p_c, c.q_c), m.commanded);
+  copy(c.p_d, m.reference);
+  copy(s.sensor.force, m.sensor.force);
+  copy(s.sensor.torque, m.sensor.torque);
+  copy(c.force_ee, m.force_ee);
+  copy(c.force_base, m.force_base);
+  copy(c.error_ee, m.motion_error);
+  copy(c.error_rate_ee, m.motion_error_rate);
+  copy(s.tip_surface, m.tip_surface);
+  copy(s.contact_force_base, m.contact_force_base);
+  copy(s.tip_position, m.tip_position);
+  copy(s.normal_force, m.normal_force);
+  copy(p.sensed_force, m.sensed_force);
+  copy(c.saturated, m.saturated);
+  copy(c.activations, m.activations);
+  copy(s.events, m.events);
+  copy(p.status, m.status);
+  copy(p.safety_stop, m.safety_stop);
+  copy(s.in_contact, m.in_contact);
+  copy(s.joint_positions, m.joints);
+  copy(s.joint_count, m.joint_count);
+  copy(p.energy_in, m.energy_in);
+  copy(p.energy_obs, m.energy_obs);
+  copy(p.energy_diss, m.energy_diss);
+  copy(p.safety_event_count, m.safety_event_count);
+  copy(p.safety_check, m.safety_check);
+  copy(p.safety_value, m.safety_value);
 }
 }  // namespace
 
 void to_msg(const MasterPacket& p, CommandMsg& m) noexcept {
   m.desired.header.stamp = to_time(p.send_time_ns);
   m.desired.header.frame_id = kBase;
-  put(p.p_h, p.q_h, m.desired.pose);
-  m.seq = p.seq;
-  m.send_tick = p.send_tick;
-  m.send_time_ns = p.send_time_ns;
-  m.engage_epoch = p.engage_epoch;
-  m.engaged = p.engaged;
-  m.energy_in = p.energy_in;
+  command_fields(p, m, ToMsg{});
 }
 
-void from_msg(const CommandMsg& m, MasterPacket& p) noexcept {
-  get(m.desired.pose, p.p_h, p.q_h);
-  p.seq = m.seq;
-  p.send_tick = m.send_tick;
-  p.send_time_ns = m.send_time_ns;
-  p.engage_epoch = m.engage_epoch;
-  p.engaged = m.engaged;
-  p.energy_in = m.energy_in;
-}
+void from_msg(const CommandMsg& m, MasterPacket& p) noexcept { command_fields(p, m, FromMsg{}); }
 
 void to_msg(const RemotePacket& p, FeedbackMsg& m) noexcept {
-  const ControllerOutputs& c = p.ctrl;
-  const RemoteState& s = p.state;
-  m.header.stamp = to_time(p.send_time_ns);
   m.header.frame_id = kBase;
-  m.seq = p.seq;
-  m.master_seq = p.master_seq;
-  m.send_tick = p.send_tick;
-  m.master_send_time_ns = p.master_send_time_ns;
-  put(s.ee.p, s.ee.q, m.measured);
-  put(c.p_c, c.q_c, m.commanded);
-  put(c.p_d, m.reference);
-  put(s.sensor.force, m.sensor.force);
-  put(s.sensor.torque, m.sensor.torque);
-  put(c.force_ee, m.force_ee);
-  put(c.force_base, m.force_base);
-  put(c.error_ee, m.motion_error);
-  put(c.error_rate_ee, m.motion_error_rate);
-  put(s.tip_surface, m.tip_surface);
-  put(s.contact_force_base, m.contact_force_base);
-  put(s.tip_position, m.tip_position);
-  m.normal_force = s.normal_force;
-  m.sensed_force = p.sensed_force;
-  for (int i = 0; i < 3; ++i) m.saturated[i] = c.saturated[static_cast<size_t>(i)];
-  m.activations = c.activations;
-  m.events = s.events;
-  m.status = p.status;
-  m.safety_stop = p.safety_stop;
-  m.in_contact = s.in_contact;
-  for (int i = 0; i < RemoteState::kMaxJoints; ++i)
-    m.joints[i] = s.joint_positions[static_cast<size_t>(i)];
-  m.joint_count = s.joint_count;
-  m.energy_in = p.energy_in;
-  m.energy_obs = p.energy_obs;
-  m.energy_diss = p.energy_diss;
-  m.safety_event_count = p.safety_event_count;
-  m.safety_check = p.safety_check;
-  m.safety_value = p.safety_value;
+  feedback_fields(p, m, ToMsg{});
 }
 
-void from_msg(const FeedbackMsg& m, RemotePacket& p) noexcept {
-  ControllerOutputs& c = p.ctrl;
-  RemoteState& s = p.state;
-  p.send_time_ns =
-      static_cast<std::int64_t>(m.header.stamp.sec) * 1000000000LL + m.header.stamp.nanosec;
-  p.seq = m.seq;
-  p.master_seq = m.master_seq;
-  p.send_tick = m.send_tick;
-  p.master_send_time_ns = m.master_send_time_ns;
-  get(m.measured, s.ee.p, s.ee.q);
-  get(m.commanded, c.p_c, c.q_c);
-  c.p_d = get(m.reference);
-  s.sensor.force = get(m.sensor.force);
-  s.sensor.torque = get(m.sensor.torque);
-  c.force_ee = get(m.force_ee);
-  c.force_base = get(m.force_base);
-  c.error_ee = get(m.motion_error);
-  c.error_rate_ee = get(m.motion_error_rate);
-  s.tip_surface = get(m.tip_surface);
-  s.contact_force_base = get(m.contact_force_base);
-  s.tip_position = get(m.tip_position);
-  s.normal_force = m.normal_force;
-  p.sensed_force = m.sensed_force;
-  for (int i = 0; i < 3; ++i) c.saturated[static_cast<size_t>(i)] = m.saturated[i];
-  c.activations = m.activations;
-  s.events = m.events;
-  p.status = m.status;
-  p.safety_stop = m.safety_stop;
-  s.in_contact = m.in_contact;
-  for (int i = 0; i < RemoteState::kMaxJoints; ++i)
-    s.joint_positions[static_cast<size_t>(i)] = m.joints[i];
-  s.joint_count = m.joint_count;
-  p.energy_in = m.energy_in;
-  p.energy_obs = m.energy_obs;
-  p.energy_diss = m.energy_diss;
-  p.safety_event_count = m.safety_event_count;
-  p.safety_check = m.safety_check;
-  p.safety_value = m.safety_value;
-}
+void from_msg(const FeedbackMsg& m, RemotePacket& p) noexcept { feedback_fields(p, m, FromMsg{}); }
 
 MasterOffer master_offer(const CommandMsg& m) noexcept {
   MasterOffer o;
@@ -352,23 +363,29 @@ RemoteOffer remote_offer(const FeedbackMsg& m) noexcept {
   return o;
 }
 
+namespace {
+// A standard stamped message's header: the packet's send time and `frame`.
+template <typename Msg>
+void stamp(std::int64_t send_time_ns, char* frame, Msg& m) noexcept {
+  m.header.stamp = to_time(send_time_ns);
+  m.header.frame_id = frame;
+}
+}  // namespace
+
 void desired_pose_msg(const MasterPacket& p, PoseStampedMsg& m) noexcept {
-  m.header.stamp = to_time(p.send_time_ns);
-  m.header.frame_id = kBase;
-  put(p.p_h, p.q_h, m.pose);
+  stamp(p.send_time_ns, kBase, m);
+  ToMsg{}(std::tie(p.p_h, p.q_h), m.pose);
 }
 
 void wrench_msg(const RemotePacket& p, WrenchStampedMsg& m) noexcept {
-  m.header.stamp = to_time(p.send_time_ns);
-  m.header.frame_id = kTool;
-  put(p.ctrl.force_ee, m.wrench.force);
-  put(p.state.sensor.torque, m.wrench.torque);
+  stamp(p.send_time_ns, kTool, m);
+  ToMsg{}(p.ctrl.force_ee, m.wrench.force);
+  ToMsg{}(p.state.sensor.torque, m.wrench.torque);
 }
 
 void commanded_pose_msg(const RemotePacket& p, PoseStampedMsg& m) noexcept {
-  m.header.stamp = to_time(p.send_time_ns);
-  m.header.frame_id = kBase;
-  put(p.ctrl.p_c, p.ctrl.q_c, m.pose);
+  stamp(p.send_time_ns, kBase, m);
+  ToMsg{}(std::tie(p.ctrl.p_c, p.ctrl.q_c), m.pose);
 }
 
 }  // namespace teleop::net

@@ -1,41 +1,36 @@
 #include "teleop/recording/csv_export.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
 
+#include "teleop/engine/tick_fields.h"
 #include "teleop/recording/h5.h"
 
 namespace teleop::h5 {
 
-namespace {
-
-std::string component(size_t cols, size_t c) {
-  static const char* xyz[] = {"x", "y", "z"};
-  static const char* quat[] = {"qx", "qy", "qz", "qw"};
-  if (cols == 3) return xyz[c];
-  if (cols == 4) return quat[c];
-  return std::to_string(c);
-}
-
-}  // namespace
-
 long long export_csv(const std::string& episode, const std::string& csv) {
   Id file = open_read(episode);
   const Table t = read_table(file.get(), episode, "/raw/t", 1);
-  std::vector<std::string> names;
+  // The /raw/ fields of the tick table (tick_fields.h) in name order, as the group lists them.
+  std::vector<const TickField*> fields;
+  for (const TickField& f : tick_fields()) {
+    if (f.in(kInRaw) && std::strcmp(f.name, "t") != 0) fields.push_back(&f);
+  }
+  std::sort(fields.begin(), fields.end(), [](const TickField* a, const TickField* b) {
+    return std::strcmp(a->name, b->name) < 0;
+  });
   std::vector<Table> tables;
   std::string header = "t";
-  for (const std::string& n : list_group(file.get(), "/raw")) {
-    if (n == "t") continue;
-    const std::string path = "/raw/" + n;
-    if (!has_dataset(file.get(), path)) continue;
-    Table tab = read_table(file.get(), episode, path);
+  for (const TickField* f : fields) {
+    const std::string path = "/raw/" + std::string(f->name);
+    Table tab = read_table(file.get(), episode, path, f->count);
     require_rows(tab, episode, path, t.rows, "/raw/t");
-    for (size_t c = 0; c < tab.cols; ++c) {
-      header += ",raw/" + n + (tab.cols > 1 ? "/" + component(tab.cols, c) : "");
-    }
+    if (f->count == 1) header += ",raw/" + std::string(f->name);
+    for (const std::string& c : component_names(*f))
+      header += ",raw/" + std::string(f->name) + "/" + c;
     tables.push_back(std::move(tab));
   }
   std::FILE* f = std::fopen(csv.c_str(), "wb");

@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "teleop/engine/tick_fields.h"
+
 namespace teleop::recording {
 
 namespace {
-
-void copy3(const h5::Table& t, size_t i, V3& out) {
-  for (size_t c = 0; c < 3; ++c) out[c] = t.at(i, c);
-}
 
 // A boolean attribute (h5py's int8 enum); false when absent.
 bool bool_attr(hid_t obj, const char* name) {
@@ -38,27 +36,17 @@ EpisodeReader::EpisodeReader(const std::string& path) : path_(path) {
   const h5::Table t = h5::read_table(f, path, "/raw/t", 1);
   raw_t_ = t.data;
   const size_t n = raw_t_.size();
-  auto raw = [&](const char* name, size_t cols) {
-    h5::Table tab = h5::read_table(f, path, name, cols);
+  for (const TickField& field : tick_fields()) {
+    if (!field.in(kInRaw)) continue;
+    const std::string name = "/raw/" + std::string(field.name);
+    h5::Table tab = name == "/raw/t" ? t : h5::read_table(f, path, name, field.count);
     h5::require_rows(tab, path, name, n, "/raw/t");
-    return tab;
-  };
-  const h5::Table tick = raw("/raw/tick", 1);
-  raw_tick_.resize(n);
-  for (size_t i = 0; i < n; ++i) raw_tick_[i] = static_cast<std::int64_t>(tick.data[i]);
-  stylus_ = raw("/raw/stylus", 3);
-  stylus_q_ = raw("/raw/stylus_q", 4);
-  p_h_ = raw("/raw/p_h", 3);
-  p_d_ = raw("/raw/p_d", 3);
-  p_c_ = raw("/raw/p_c", 3);
-  p_ee_ = raw("/raw/p_ee", 3);
-  f_e_ = raw("/raw/f_e", 3);
-  f_ee_ = raw("/raw/f_ee", 3);
-  f_h_ = raw("/raw/f_h", 3);
-  sat_ = raw("/raw/sat", 3);
-  contact_ = raw("/raw/contact_state", 1);
-  engaged_ = raw("/raw/engaged", 1);
-  events_ = raw("/raw/events", 1);
+    if (name == "/raw/tick") {
+      raw_tick_.resize(n);
+      for (size_t i = 0; i < n; ++i) raw_tick_[i] = static_cast<std::int64_t>(tab.data[i]);
+    }
+    raw_.emplace_back(&field, std::move(tab));
+  }
 
   // ACT rows (absent in an episode killed before its first row).
   if (h5::has_dataset(f, "/observations/t")) {
@@ -98,21 +86,9 @@ long long EpisodeReader::act_row(size_t i) const {
 
 TickRecord EpisodeReader::record(size_t i) const {
   TickRecord r;
-  r.tick = raw_tick_[i];
-  r.t = raw_t_[i];
-  copy3(stylus_, i, r.stylus);
-  copy3(p_h_, i, r.p_h);
-  copy3(p_d_, i, r.p_d);
-  copy3(p_c_, i, r.p_c);
-  copy3(p_ee_, i, r.p_ee);
-  copy3(f_e_, i, r.f_e);
-  copy3(f_ee_, i, r.f_ee);
-  copy3(f_h_, i, r.f_h);
-  for (size_t c = 0; c < 4; ++c) r.stylus_q[c] = stylus_q_.at(i, c);
-  for (size_t c = 0; c < 3; ++c) r.sat[c] = static_cast<std::uint8_t>(sat_.at(i, c));
-  r.contact_state = static_cast<std::uint8_t>(contact_.at(i));
-  r.engaged = static_cast<std::uint8_t>(engaged_.at(i));
-  r.events = static_cast<std::uint32_t>(events_.at(i));
+  for (const auto& [field, table] : raw_) {
+    for (size_t c = 0; c < field->count; ++c) set_tick_value(r, *field, c, table.at(i, c));
+  }
   const long long a = act_row(i);
   if (a >= 0) {
     const size_t k = static_cast<size_t>(a);

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "teleop/engine/tick_fields.h"
 #include "teleop/recording/h5.h"
 
 namespace teleop::recording {
@@ -123,11 +124,10 @@ struct Camera {
 }  // namespace
 
 struct EpisodeRecorder::Impl {
-  h5::Id file, raw, obs;
+  h5::Id file, raw_group, obs;
   bool deflate = false;
-  // /raw/
-  Column t, tick, stylus, stylus_q, p_h, p_d, p_c, p_ee, f_e, f_ee, f_h, sat, contact, engaged,
-      events;
+  // /raw/: one dataset per TickRecord field marked kInRaw (tick_fields.h)
+  std::vector<std::pair<const TickField*, Column>> raw;
   // ACT
   bool act_ready = false;
   bool qpos_is_joints = true;
@@ -138,10 +138,8 @@ struct EpisodeRecorder::Impl {
   std::vector<Camera> cameras;
 
   std::vector<Column*> columns() {
-    std::vector<Column*> v = {&t,       &tick,    &stylus,    &stylus_q, &p_h,  &p_d,
-                              &p_c,     &p_ee,    &f_e,       &f_ee,     &f_h,  &sat,
-                              &contact, &engaged, &events,    &act_t,    &qpos, &qvel,
-                              &effort,  &ee_pose, &ft_wrench, &action};
+    std::vector<Column*> v = {&act_t, &qpos, &qvel, &effort, &ee_pose, &ft_wrench, &action};
+    for (auto& [field, c] : raw) v.push_back(&c);
     for (Camera& c : cameras) v.push_back(&c.ticks);
     return v;
   }
@@ -182,7 +180,7 @@ struct EpisodeRecorder::Impl {
   }
 
   Column make(hid_t group, const char* name, size_t cols, hid_t file_type, hid_t mem_type,
-              std::initializer_list<Attr> attrs) {
+              const std::vector<Attr>& attrs) {
     Column c;
     c.cols = cols;
     c.rank = cols > 1 ? 2 : 1;
@@ -203,6 +201,21 @@ struct EpisodeRecorder::Impl {
     if (!c.dset) throw std::runtime_error(std::string("cannot create the dataset '") + name + "'");
     for (const Attr& a : attrs) set_string_attr(c.dset.get(), a.key, a.value);
     return c;
+  }
+
+  // The /raw/ dataset of `f`, with its units, frame, columns and description attributes.
+  void make_raw(const TickField& f) {
+    static const hid_t file_types[] = {H5T_IEEE_F64LE, H5T_STD_I64LE, H5T_STD_U8LE, H5T_STD_U32LE};
+    static const hid_t mem_types[] = {H5T_NATIVE_DOUBLE, H5T_NATIVE_INT64, H5T_NATIVE_UINT8,
+                                      H5T_NATIVE_UINT32};
+    const auto type = static_cast<size_t>(f.type);
+    std::vector<Attr> attrs;
+    for (const Attr& a : {Attr{"units", f.unit}, Attr{"frame", f.frame},
+                          Attr{"columns", f.components}, Attr{"description", f.description}}) {
+      if (!a.value.empty()) attrs.push_back(a);
+    }
+    raw.emplace_back(
+        &f, make(raw_group.get(), f.name, f.count, file_types[type], mem_types[type], attrs));
   }
 
   void make_act(const TickRecord& r) {
@@ -295,39 +308,12 @@ EpisodeRecorder::EpisodeRecorder(const std::string& path, const EpisodeInfo& inf
     set_string_attr(root, "plugins", all);
     for (const auto& [k, v] : info.attributes) set_string_attr(root, k.c_str(), v);
 
-    m.raw = h5::Id(H5Gcreate2(root, "raw", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+    m.raw_group = h5::Id(H5Gcreate2(root, "raw", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
     m.obs = h5::Id(H5Gcreate2(root, "observations", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-    if (!m.raw || !m.obs) throw std::runtime_error("cannot create the groups");
-    const hid_t g = m.raw.get(), d = H5T_IEEE_F64LE, n = H5T_NATIVE_DOUBLE;
-    const hid_t u8 = H5T_STD_U8LE, nu8 = H5T_NATIVE_UINT8;
-    auto v3 = [&](const char* name, const char* units, const char* frame, const char* what) {
-      return m.make(
-          g, name, 3, d, n,
-          {{"units", units}, {"frame", frame}, {"columns", "x, y, z"}, {"description", what}});
-    };
-    m.t = m.make(g, "t", 1, d, n, {{"units", "s"}, {"description", "tick / rate_hz"}});
-    m.tick = m.make(g, "tick", 1, H5T_STD_I64LE, H5T_NATIVE_INT64, {{"description", "tick index"}});
-    m.stylus = v3("stylus", "m", "device base H_b", "stylus position (last valid sample)");
-    m.stylus_q = m.make(g, "stylus_q", 4, d, n,
-                        {{"units", "unit quaternion"},
-                         {"frame", "device base H_b"},
-                         {"columns", "qx, qy, qz, qw"},
-                         {"description", "stylus orientation"}});
-    m.p_h = v3("p_h", "m", "robot base R_b", "filtered desired position");
-    m.p_d = v3("p_d", "m", "robot base R_b", "reference after saturation");
-    m.p_c = v3("p_c", "m", "robot base R_b", "commanded compliant position");
-    m.p_ee = v3("p_ee", "m", "robot base R_b", "measured end-effector position");
-    m.f_e = v3("f_e", "N", "robot base R_b", "measured contact force (gravity-compensated)");
-    m.f_ee = v3("f_ee", "N", "end-effector R_e", "the same force in the end-effector frame");
-    m.f_h = v3("f_h", "N", "device base H_b", "force rendered on the device");
-    m.sat = m.make(g, "sat", 3, u8, nu8,
-                   {{"columns", "x, y, z"}, {"description", "per-axis saturation flags"}});
-    m.contact = m.make(
-        g, "contact_state", 1, u8, nu8,
-        {{"description", "ContactState: 0 no contact, 1 collision, 2 penetration, 3 saturation"}});
-    m.engaged = m.make(g, "engaged", 1, u8, nu8, {{"description", "teleoperation engaged"}});
-    m.events = m.make(g, "events", 1, H5T_STD_U32LE, H5T_NATIVE_UINT32,
-                      {{"description", "RemoteEvent and SessionEvent bits (tick_record.h)"}});
+    if (!m.raw_group || !m.obs) throw std::runtime_error("cannot create the groups");
+    for (const TickField& f : tick_fields()) {
+      if (f.in(kInRaw)) m.make_raw(f);
+    }
     m.make_cameras(info.cameras);
     if (H5Fflush(root, H5F_SCOPE_LOCAL) < 0) throw std::runtime_error("cannot flush");
   } catch (const std::exception& e) {
@@ -344,24 +330,9 @@ void EpisodeRecorder::add(const TickRecord& r) noexcept {
   auto full = [this](Column& c) {
     if (c.buffered == kChunkRows && !c.write()) error_ = "cannot append rows";
   };
-  m.t.put(&r.t);
-  m.tick.put(&r.tick);
-  m.stylus.put(r.stylus.data());
-  m.stylus_q.put(r.stylus_q.data());
-  m.p_h.put(r.p_h.data());
-  m.p_d.put(r.p_d.data());
-  m.p_c.put(r.p_c.data());
-  m.p_ee.put(r.p_ee.data());
-  m.f_e.put(r.f_e.data());
-  m.f_ee.put(r.f_ee.data());
-  m.f_h.put(r.f_h.data());
-  m.sat.put(r.sat.data());
-  m.contact.put(&r.contact_state);
-  m.engaged.put(&r.engaged);
-  m.events.put(&r.events);
-  for (Column* c : {&m.t, &m.tick, &m.stylus, &m.stylus_q, &m.p_h, &m.p_d, &m.p_c, &m.p_ee, &m.f_e,
-                    &m.f_ee, &m.f_h, &m.sat, &m.contact, &m.engaged, &m.events}) {
-    full(*c);
+  for (auto& [field, c] : m.raw) {
+    c.put(static_cast<const unsigned char*>(tick_field_data(r, *field)));
+    full(c);
   }
   ++raw_rows_;
 

@@ -4,15 +4,21 @@
 /// point with 9 decimals (1e-9 resolution, trailing zeros trimmed; larger magnitudes in
 /// shortest round-trip form), so logs are byte-identical across runs with the same inputs.
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "teleop/engine/handwriting.h"
 #include "teleop/engine/session.h"
+#include "teleop/engine/tick_fields.h"
 #include "teleop/engine/tick_record.h"
 
 namespace teleop {
+
+/// `s` as a JSON string literal: quotes and backslashes escaped, control characters as \u00XX
+/// (a newline as \n with `short_newline`, as the batch tables write it).
+std::string json_quote(const std::string& s, bool short_newline = false);
 
 /// Formats `x` for the CSV logs into `out` (at least 32 bytes); returns the length.
 size_t format_log_number(double x, char* out) noexcept;
@@ -60,15 +66,35 @@ struct LogOptions {
   int decimation = 1;
 };
 
+/// One entry of metrics.json: its key, its value as written, and the value as a number when it
+/// is one (nullopt for JSON null, i.e. a non-finite figure). An object (`traits`) has members.
+struct RunMetric {
+  std::string key;
+  std::string json;                ///< the value's JSON text
+  std::optional<double> number;    ///< numeric entries: the value (nullopt when null)
+  bool numeric = false;            ///< a number or null (not text, not an object)
+  std::vector<RunMetric> members;  ///< an object's entries (numeric), in order
+};
+
+/// The entries of metrics.json, in order.
+using RunMetrics = std::vector<RunMetric>;
+
 /// Streams TickRecords into the output directory of one run.
 class RunWriter {
  public:
+  /// One log.csv cell: component `component` of a TickRecord field.
+  struct LogCell {
+    const TickField* field;
+    size_t component;
+  };
   /// Creates `out_dir` (and parents) and opens the files; throws std::runtime_error.
   RunWriter(const std::string& out_dir, const Scenario& scenario, LogOptions options = {});
   /// Appends one tick.
   void add(const TickRecord& r) noexcept;
   /// Writes events.jsonl and metrics.json, closes the CSVs. Throws std::runtime_error.
   void finish(const Session& session, double wall_seconds);
+  /// What finish() wrote to metrics.json (notes included); empty before finish().
+  const RunMetrics& metrics() const { return metrics_; }
   const std::string& out_dir() const { return dir_; }
   /// Forwards every later tick to `sink` too (nullptr: none); `sink` must outlive the run.
   void attach(TickSink* sink) noexcept { sink_ = sink; }
@@ -78,31 +104,30 @@ class RunWriter {
 
  private:
   std::string dir_;
-  bool passivity_ = false;  ///< the passivity columns are written (passivity.mode != off)
-  int decimation_ = 1;      ///< LogOptions::decimation
-  long long ticks_ = 0;     ///< ticks added so far
-  bool tank_ = false;       ///< the tank_J column is written (feedback tank.enabled: true)
+  int decimation_ = 1;          ///< LogOptions::decimation
+  long long ticks_ = 0;         ///< ticks added so far
+  std::vector<LogCell> cells_;  ///< the cells of a log.csv row, in column order
   CsvFile log_;
   CsvFile trace_;
   HandwritingRecorder handwriting_;
   TickSink* sink_ = nullptr;
   std::vector<std::pair<std::string, std::string>> notes_;
+  RunMetrics metrics_;
 };
 
-/// Column names of log.csv, in order.
-const std::vector<std::string>& log_columns();
+/// Column names of log.csv, in order: the TickRecord fields (tick_fields.h) marked kInLog, then
+/// the kInLogPassivity ones when `passivity`, then the kInLogTank ones when `tank`.
+std::vector<std::string> log_columns(bool passivity = false, bool tank = false);
 
-/// Columns appended to log.csv when passivity is on (TickRecord::e_in ... e_diss_remote; J,
-/// alpha in N s/m).
-inline constexpr const char* kPassivityColumns[] = {
-    "E_in", "E_out", "E_obs", "E_diss", "alpha", "E_obs_remote", "E_diss_remote"};
+/// A numeric entry: `format_double(x)`, or `null` when `x` is not finite.
+RunMetric metric_number(const std::string& key, double x);
 
-/// log_columns() followed by kPassivityColumns when `passivity`.
-const std::vector<std::string>& log_columns(bool passivity);
+/// The run's metrics (what metrics.json holds, without RunWriter::annotate() notes); the hw_*
+/// handwriting figures are included when `hw` is given and available.
+RunMetrics run_metrics(const Session& session, double wall_seconds,
+                       const HandwritingSummary* hw = nullptr);
 
-/// The run's metrics.json text; the hw_* handwriting figures are included when `hw` is given and
-/// available.
-std::string metrics_json(const Session& session, double wall_seconds,
-                         const HandwritingSummary* hw = nullptr);
+/// metrics.json text of `metrics`: one `"key": value` line per entry.
+std::string metrics_json(const RunMetrics& metrics);
 
 }  // namespace teleop

@@ -1,7 +1,8 @@
 #pragma once
 /// \file CSV export of an HDF5 episode, PlotJuggler-friendly: one time column `t` (from
 /// `/raw/t`), then one column per signal component named `raw/<dataset>/<component>`
-/// (`raw/p_h/x`, `raw/stylus_q/qw`, `raw/events`), one row per tick.
+/// (`raw/p_h/x`, `raw/stylus_q/qw`, `raw/events`), one row per tick. The columns are the
+/// `/raw/` fields of the tick table (tick_fields.h), in dataset-name order.
 #include <string>
 
 namespace teleop::h5 {

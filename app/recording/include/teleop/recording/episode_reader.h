@@ -5,8 +5,10 @@
 /// Camera frames are read on demand. Qt-free.
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "teleop/engine/tick_fields.h"
 #include "teleop/engine/tick_record.h"
 #include "teleop/recording/h5.h"
 
@@ -54,8 +56,7 @@ class EpisodeReader {
   h5::Id file_;
   std::vector<double> raw_t_;
   std::vector<std::int64_t> raw_tick_;
-  h5::Table stylus_, stylus_q_, p_h_, p_d_, p_c_, p_ee_, f_e_, f_ee_, f_h_, sat_, contact_,
-      engaged_, events_;
+  std::vector<std::pair<const TickField*, h5::Table>> raw_;  ///< per kInRaw field (tick_fields.h)
   std::vector<std::int64_t> act_tick_;
   h5::Table qpos_, ee_pose_, action_, ft_;
   bool qpos_is_joints_ = true;
