@@ -9,14 +9,9 @@
 #include <filesystem>
 
 #include "run_loop.h"
-#include "teleop/core/contact_classifier.h"
-#include "teleop/core/mapping.h"
-#include "teleop/core/passivity.h"
-#include "teleop/core/teleop_modes.h"
-#include "teleop/core/tremor_filter.h"
-#include "teleop/engine/fault_injection.h"
 #include "teleop/engine/run_writer.h"
 #include "teleop/engine/scenario.h"
+#include "teleop/engine/scenario_sections.h"
 #include "teleop/engine/session.h"
 #include "teleop/host/plugin_host.h"
 #include "teleop/host/scenario_paths.h"
@@ -190,28 +185,10 @@ int print_parameter_reference(const QStringList& plugin_dirs) {
   BlockRegistry registry;
   host.load_all(host::PluginHost::search_path(plugin_dirs), registry);
   print_table("Top level", "Keys at the top of the file.", run_param_table());
-  print_table("`mapping:`", "1:1 stylus -> end-effector mapping.", StylusMapping::param_table());
-  print_table("`filter:`", "Moving-average tremor filter (position and Markley orientation).",
-              TremorFilter::param_table());
-  print_table("`contact:`", "Contact-state classification.", ContactClassifier::param_table());
-  print_table("`safety:`", "Safety supervisor limits (docs/safety.md).", safety_param_table());
-  print_table("`faults:`",
-              "Fault injection for tests (docs/safety.md); every fault is off by default.",
-              faults_param_table());
-  print_table("`metrics:`", "Reference figures for MD and delta-f_max.", metrics_param_table());
-  print_table("`transport:`",
-              "Master <-> remote link: transport, channel emulation, link supervision, DDS "
-              "(docs/network.md).",
-              transport_param_table());
-  print_table("`passivity:`",
-              "Time-domain passivity on the feedback path: Ryu-Hannaford PO/PC or the "
-              "energy-exchange TDPA (docs/network.md).",
-              Passivity::param_table());
-  print_table("`teleop:`",
-              "Operator modes: motion scale, translation/rotation locks, feedback scale, "
-              "alignment gate; neutral by default, changeable at run time in the GUI "
-              "(docs/gui.md).",
-              TeleopModes::param_table());
+  for (const ScenarioSection& sec : scenario_sections()) {
+    if (sec.table != nullptr)
+      print_table("`" + std::string(sec.name) + ":`", sec.summary, sec.table());
+  }
   for (const auto* e : registry.entries()) {
     print_table("`" + std::string(to_string(e->info.kind)) + ": { plugin: " + e->info.id + " }`",
                 e->info.description + " (version " + e->info.version + ")", e->info.params);

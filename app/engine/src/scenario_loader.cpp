@@ -8,15 +8,9 @@
 #include <set>
 #include <sstream>
 
-#include "teleop/core/contact_classifier.h"
-#include "teleop/core/mapping.h"
-#include "teleop/core/passivity.h"
-#include "teleop/core/safety_supervisor.h"
-#include "teleop/core/teleop_modes.h"
-#include "teleop/core/tremor_filter.h"
-#include "teleop/engine/fault_injection.h"
 #include "teleop/engine/remote_link.h"
 #include "teleop/engine/scenario.h"
+#include "teleop/engine/scenario_sections.h"
 
 namespace fs = std::filesystem;
 
@@ -32,29 +26,6 @@ ScenarioError::ScenarioError(std::string file, int line, int column, std::string
       file_(std::move(file)),
       line_(line),
       key_(std::move(key)) {}
-
-ParamTable run_param_table() {
-  return {
-      string_param("name", "unnamed", {}, "scenario name shown in the GUI and reports"),
-      string_param("description", "", {}, "one-paragraph description"),
-      scalar_param("duration", "s", 30.0, 0.001, 86400.0, "simulated duration of a run"),
-      int_param("rate_hz", "Hz", 1000, 100, 10000, "control rate of the fixed-step clock"),
-      int_param("seed", "", 1, 0, 9007199254740991LL, "seed of every random stream in the run"),
-  };
-}
-
-ParamTable safety_param_table() { return SafetySupervisor::param_table(); }
-
-ParamTable metrics_param_table() {
-  return {
-      scalar_param("human_mean_N", "N", -7.25, -1e3, 1e3,
-                   "mean board-normal force of the freehand reference (paper: -7.25 N)"),
-      scalar_param("human_peak_N", "N", -12.16, -1e3, 1e3,
-                   "peak board-normal force of the freehand reference (paper: -12.16 N)"),
-      string_param("axis", "z", {"x", "y", "z"},
-                   "end-effector axis normal to the board, for MD and delta-f"),
-  };
-}
 
 namespace {
 
@@ -270,10 +241,7 @@ void apply_override(YAML::Node root, const std::string& assignment, Source& src)
 Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
                const BlockRegistry& reg) {
   if (!root.IsMap()) fail(src, root, "", "expected a map of scenario sections");
-  static const std::vector<std::string> kSections = {
-      "name",    "description", "duration",   "rate_hz",   "seed",      "device",
-      "mapping", "filter",      "controller", "feedback",  "remote",    "contact",
-      "safety",  "faults",      "metrics",    "transport", "passivity", "teleop"};
+  const std::vector<std::string> kSections = scenario_top_level_keys();
   for (const auto& kv : root) {
     const std::string k = kv.first.Scalar();
     if (std::find(kSections.begin(), kSections.end(), k) == kSections.end()) {
@@ -288,8 +256,10 @@ Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
   s.base_dir = base_dir;
   ParamValues run = ParamValues::defaults(run_param_table());
   YAML::Node top(YAML::NodeType::Map);
-  for (const char* k : {"name", "description", "duration", "rate_hz", "seed"})
+  for (const ParamSpec& spec : run_param_table()) {
+    const char* k = spec.name.c_str();
     if (child(root, k).IsDefined()) top[k] = child(root, k);
+  }
   read_section(src, top, run_param_table(), "", "", run, base_dir, {});
   s.name = run.text("name");
   s.description = run.text("description");
@@ -297,21 +267,15 @@ Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
   s.rate_hz = static_cast<int>(run.integer("rate_hz"));
   s.seed = static_cast<std::uint64_t>(run.integer("seed"));
 
-  s.device = read_plugin(src, root, "device", BlockKind::kDevice, reg, base_dir, "replay");
-  s.controller =
-      read_plugin(src, root, "controller", BlockKind::kController, reg, base_dir, "admittance");
-  s.feedback = read_plugin(src, root, "feedback", BlockKind::kFeedback, reg, base_dir,
-                           "virtual_spring_damper");
-  s.remote = read_plugin(src, root, "remote", BlockKind::kRemote, reg, base_dir, "ideal_point");
-  s.mapping = read_fixed(src, root, "mapping", StylusMapping::param_table(), base_dir);
-  s.filter = read_fixed(src, root, "filter", TremorFilter::param_table(), base_dir);
-  s.contact = read_fixed(src, root, "contact", ContactClassifier::param_table(), base_dir);
-  s.safety = read_fixed(src, root, "safety", safety_param_table(), base_dir);
-  s.faults = read_fixed(src, root, "faults", faults_param_table(), base_dir);
-  s.metrics = read_fixed(src, root, "metrics", metrics_param_table(), base_dir);
-  s.transport = read_fixed(src, root, "transport", transport_param_table(), base_dir);
-  s.passivity = read_fixed(src, root, "passivity", Passivity::param_table(), base_dir);
-  s.teleop = read_fixed(src, root, "teleop", TeleopModes::param_table(), base_dir);
+  // Plugin sections first, then the fixed ones, each in file order.
+  for (const ScenarioSection& sec : scenario_sections()) {
+    if (sec.plugin != nullptr)
+      s.*sec.plugin = read_plugin(src, root, sec.name, sec.kind, reg, base_dir, sec.default_plugin);
+  }
+  for (const ScenarioSection& sec : scenario_sections()) {
+    if (sec.values != nullptr)
+      s.*sec.values = read_fixed(src, root, sec.name, sec.table(), base_dir);
+  }
   if (const auto ids = transport_ids();
       std::find(ids.begin(), ids.end(), s.transport.text("plugin")) == ids.end()) {
     std::string list;
@@ -320,11 +284,9 @@ Scenario build(const YAML::Node& root, Source& src, const std::string& base_dir,
          "unknown transport '" + s.transport.text("plugin") + "' (available here: " + list + ")");
   }
   try {
-    StylusMapping::configure(s.mapping);
-    ContactClassifier::configure(s.contact, s.rate_hz);
-    SafetySupervisor::configure(s.safety, s.rate_hz);
-    FaultPlan::configure(s.faults, s.rate_hz);
-    TeleopModes::configure(s.teleop, s.rate_hz);
+    for (const ScenarioSection& sec : scenario_sections()) {
+      if (sec.check != nullptr) sec.check(s.*sec.values, s.rate_hz);
+    }
   } catch (const ConfigError& e) {
     throw ScenarioError(src.file, 0, 0, "", e.what());
   }

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "teleop/engine/scenario.h"
+#include "teleop/engine/scenario_sections.h"
 
 namespace teleop {
 
@@ -79,21 +80,11 @@ std::string to_yaml(const Scenario& s) {
   out << YAML::Key << "duration" << YAML::Value << format_double(s.duration);
   out << YAML::Key << "rate_hz" << YAML::Value << s.rate_hz;
   out << YAML::Key << "seed" << YAML::Value << s.seed;
-  out << YAML::Key << "device" << YAML::Value << section_node(s.device.values, s.device.plugin);
-  out << YAML::Key << "mapping" << YAML::Value << section_node(s.mapping);
-  out << YAML::Key << "filter" << YAML::Value << section_node(s.filter);
-  out << YAML::Key << "controller" << YAML::Value
-      << section_node(s.controller.values, s.controller.plugin);
-  out << YAML::Key << "feedback" << YAML::Value
-      << section_node(s.feedback.values, s.feedback.plugin);
-  out << YAML::Key << "remote" << YAML::Value << section_node(s.remote.values, s.remote.plugin);
-  out << YAML::Key << "contact" << YAML::Value << section_node(s.contact);
-  out << YAML::Key << "safety" << YAML::Value << section_node(s.safety);
-  out << YAML::Key << "faults" << YAML::Value << section_node(s.faults);
-  out << YAML::Key << "metrics" << YAML::Value << section_node(s.metrics);
-  out << YAML::Key << "transport" << YAML::Value << section_node(s.transport);
-  out << YAML::Key << "passivity" << YAML::Value << section_node(s.passivity);
-  out << YAML::Key << "teleop" << YAML::Value << section_node(s.teleop);
+  for (const ScenarioSection& sec : scenario_sections()) {
+    out << YAML::Key << sec.name << YAML::Value
+        << (sec.plugin != nullptr ? section_node((s.*sec.plugin).values, (s.*sec.plugin).plugin)
+                                  : section_node(s.*sec.values));
+  }
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

@@ -33,7 +33,8 @@ struct PluginSection {
   ParamValues values;  ///< complete (defaults filled in) and validated
 };
 
-/// A loaded, validated scenario.
+/// A loaded, validated scenario. Each section member is bound to its YAML key, parameter table
+/// and checks in the section table (scenario_sections.h), which the loader and writer iterate.
 struct Scenario {
   std::string name;
   std::string description;
