@@ -2,6 +2,9 @@
 #include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QJsonParseError>
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -25,6 +28,7 @@ struct Input {
   QString dir;
   Manifest manifest;
   std::vector<ResultsRow> rows;
+  std::map<int, std::vector<std::string>> columns;  // point -> results.csv metric columns
   std::map<TrialKey, std::optional<double>> wall;
 };
 
@@ -50,7 +54,9 @@ Input read_input_dir(const QString& dir) {
     for (int p = 0; p < sweep.point_count(); ++p) {
       const QString at = QDir(dir).filePath(QString::fromStdString(point_folder(sweep, p)));
       const QString results = file_in(at, "results.csv"), timing = file_in(at, "timing.csv");
-      for (ResultsRow& row : parse_results_csv(read_input(results), results.toStdString())) {
+      const std::string table = read_input(results);
+      in.columns[p] = results_csv_metric_columns(table);
+      for (ResultsRow& row : parse_results_csv(table, results.toStdString())) {
         row.point = p;
         in.rows.push_back(row);
       }
@@ -106,6 +112,46 @@ void check_compatible(const Input& a, const Input& b) {
   }
 }
 
+// Appends the numbers and nulls of `v` under `key` (an object's members as "key.member").
+void flatten(const std::string& key, const QJsonValue& v, std::vector<MetricEntry>& out) {
+  if (v.isDouble()) out.emplace_back(key, v.toDouble());
+  if (v.isNull()) out.emplace_back(key, std::nullopt);
+  if (!v.isObject()) return;
+  const QJsonObject o = v.toObject();
+  for (auto it = o.begin(); it != o.end(); ++it)
+    flatten((key.empty() ? "" : key + ".") + it.key().toStdString(), it.value(), out);
+}
+
+// A trial's metrics as metric_entries() gives them in memory, read from its metrics.json.
+// QJsonObject orders keys by name, so they are put back in the order of `columns`, the header
+// of the results.csv the trial is listed in: it has the trial's keys in metrics.json order
+// (the order of first appearance, and a shard's trials appear in the merged order).
+std::vector<MetricEntry> read_trial_metrics(const QString& path,
+                                            const std::vector<std::string>& columns) {
+  QJsonParseError error;
+  const QJsonDocument doc =
+      QJsonDocument::fromJson(QByteArray::fromStdString(read_input(path)), &error);
+  if (error.error != QJsonParseError::NoError || !doc.isObject()) {
+    throw BatchInputError(
+        path.toStdString() + ": " +
+        (error.error != QJsonParseError::NoError
+             ? error.errorString().toStdString() + " at offset " + std::to_string(error.offset)
+             : std::string("expected a JSON object")));
+  }
+  std::vector<MetricEntry> all, out;
+  flatten("", doc.object(), all);
+  const auto& ex = excluded_metric_keys();
+  for (MetricEntry& m : all) {
+    if (std::find(ex.begin(), ex.end(), m.first) == ex.end()) out.push_back(std::move(m));
+  }
+  const auto rank = [&](const MetricEntry& m) {
+    return std::find(columns.begin(), columns.end(), m.first) - columns.begin();
+  };
+  std::stable_sort(out.begin(), out.end(),
+                   [&](const MetricEntry& a, const MetricEntry& b) { return rank(a) < rank(b); });
+  return out;
+}
+
 TrialResult load_trial(const Input& in, const ResultsRow& row, int scenario_index) {
   TrialResult r;
   r.scenario_index = scenario_index;
@@ -122,14 +168,10 @@ TrialResult load_trial(const Input& in, const ResultsRow& row, int scenario_inde
     r.error = read_input(QDir(dir).filePath(QStringLiteral("error.txt")));
     while (!r.error.empty() && r.error.back() == '\n') r.error.pop_back();
   } else {
-    const QString metrics = QDir(dir).filePath(QStringLiteral("metrics.json"));
-    try {
-      r.metrics = parse_metrics_json(read_input(metrics)).metrics;
-    } catch (const BatchInputError&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw BatchInputError(metrics.toStdString() + ": " + e.what());
-    }
+    const auto columns = in.columns.find(row.point);
+    r.metrics = read_trial_metrics(
+        QDir(dir).filePath(QStringLiteral("metrics.json")),
+        columns == in.columns.end() ? std::vector<std::string>{} : columns->second);
   }
   return r;
 }

@@ -14,127 +14,6 @@ namespace teleop::app {
 
 namespace {
 
-// Minimal reader for the flat-ish JSON objects the engine writes (metrics.json).
-class JsonReader {
- public:
-  explicit JsonReader(const std::string& text) : s_(text) {}
-
-  void parse_document(ParsedMetrics& out) {
-    skip_ws();
-    parse_object("", out);
-    skip_ws();
-    if (i_ != s_.size()) fail("trailing characters");
-  }
-
- private:
-  [[noreturn]] void fail(const std::string& what) const {
-    throw std::runtime_error("metrics.json: " + what + " at offset " + std::to_string(i_));
-  }
-  void skip_ws() {
-    while (i_ < s_.size() && (s_[i_] == ' ' || s_[i_] == '\n' || s_[i_] == '\r' || s_[i_] == '\t'))
-      ++i_;
-  }
-  void expect(char c) {
-    skip_ws();
-    if (i_ >= s_.size() || s_[i_] != c) fail(std::string("expected '") + c + "'");
-    ++i_;
-  }
-  std::string parse_string() {
-    expect('"');
-    std::string o;
-    while (i_ < s_.size() && s_[i_] != '"') {
-      if (s_[i_] == '\\' && i_ + 1 < s_.size()) {
-        const char e = s_[++i_];
-        if (e == 'u') {  // \uXXXX: kept as '?' (keys and outcomes are ASCII)
-          i_ += 4;
-          o += '?';
-        } else {
-          o += e == 'n' ? '\n' : e == 't' ? '\t' : e;
-        }
-        ++i_;
-      } else {
-        o += s_[i_++];
-      }
-    }
-    if (i_ >= s_.size()) fail("unterminated string");
-    ++i_;
-    return o;
-  }
-  bool literal(const char* word) {
-    const std::string w(word);
-    if (s_.compare(i_, w.size(), w) != 0) return false;
-    i_ += w.size();
-    return true;
-  }
-  void parse_object(const std::string& prefix, ParsedMetrics& out, bool keep = true) {
-    expect('{');
-    skip_ws();
-    if (i_ < s_.size() && s_[i_] == '}') {
-      ++i_;
-      return;
-    }
-    for (;;) {
-      const std::string key = parse_string();
-      expect(':');
-      parse_value(prefix.empty() ? key : prefix + "." + key, out, keep);
-      skip_ws();
-      if (i_ < s_.size() && s_[i_] == ',') {
-        ++i_;
-        continue;
-      }
-      expect('}');
-      return;
-    }
-  }
-  void parse_value(const std::string& key, ParsedMetrics& out, bool keep) {
-    skip_ws();
-    if (i_ >= s_.size()) fail("unexpected end");
-    const char c = s_[i_];
-    if (c == '{') return parse_object(key, out, keep);
-    if (c == '[') {
-      ++i_;
-      skip_ws();
-      if (i_ < s_.size() && s_[i_] == ']') {
-        ++i_;
-        return;
-      }
-      for (;;) {
-        ParsedMetrics ignored;
-        parse_value("", ignored, false);
-        skip_ws();
-        if (i_ < s_.size() && s_[i_] == ',') {
-          ++i_;
-          continue;
-        }
-        expect(']');
-        return;
-      }
-    }
-    if (c == '"') {
-      const std::string v = parse_string();
-      if (keep && key == "outcome") out.outcome = v;
-      return;
-    }
-    if (literal("true") || literal("false")) return;
-    if (literal("null")) return add(key, std::nullopt, out, keep);
-    double x = 0.0;
-    const auto [p, ec] = std::from_chars(s_.data() + i_, s_.data() + s_.size(), x);
-    if (ec != std::errc()) fail("bad value for '" + key + "'");
-    i_ = static_cast<size_t>(p - s_.data());
-    add(key, x, out, keep);
-  }
-  static void add(const std::string& key, std::optional<double> x, ParsedMetrics& out, bool keep) {
-    if (!keep) return;
-    if (key == "wall_seconds") out.wall_seconds = x;
-    const auto& ex = excluded_metric_keys();
-    if (std::find(ex.begin(), ex.end(), key) != ex.end()) return;
-    out.metrics.emplace_back(key, x);
-  }
-
-  const std::string& s_;
-  size_t i_ = 0;
-};
-
 double parse_double(const std::string& t) {  // locale-independent
   double x = 0.0;
   const auto [p, ec] = std::from_chars(t.data(), t.data() + t.size(), x);
@@ -189,9 +68,17 @@ const std::vector<std::string>& excluded_metric_keys() {
   return keys;
 }
 
-ParsedMetrics parse_metrics_json(const std::string& text) {
-  ParsedMetrics out;
-  JsonReader(text).parse_document(out);
+std::vector<MetricEntry> metric_entries(const RunMetrics& metrics) {
+  std::vector<MetricEntry> out;
+  const auto& ex = excluded_metric_keys();
+  const auto add = [&](const std::string& key, const RunMetric& m) {
+    if (m.numeric && std::find(ex.begin(), ex.end(), key) == ex.end())
+      out.emplace_back(key, m.number);
+  };
+  for (const RunMetric& m : metrics) {
+    add(m.key, m);
+    for (const RunMetric& member : m.members) add(m.key + "." + member.key, member);
+  }
   return out;
 }
 
@@ -254,6 +141,12 @@ std::string timing_csv(const std::vector<TrialResult>& results, const Sweep& swe
          std::to_string(r.seed) + "," + format_number(r.wall_seconds) + "\n";
   }
   return s;
+}
+
+std::vector<std::string> results_csv_metric_columns(const std::string& text) {
+  std::vector<std::string> cells = split_csv_line(text.substr(0, text.find('\n')));
+  return cells.size() > 4 ? std::vector<std::string>(cells.begin() + 4, cells.end())
+                          : std::vector<std::string>{};
 }
 
 std::vector<ResultsRow> parse_results_csv(const std::string& text, const std::string& name) {

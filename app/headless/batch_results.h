@@ -1,5 +1,5 @@
 #pragma once
-/// \file Batch results: one TrialResult per trial, read from the trial's metrics.json, and the
+/// \file Batch results: one TrialResult per trial, from the trial's RunWriter metrics, and the
 /// deterministic tables written from them (results.csv, timing.csv). Qt-free.
 #include <cstdint>
 #include <optional>
@@ -8,10 +8,11 @@
 #include <vector>
 
 #include "batch_sweep.h"
+#include "teleop/engine/run_writer.h"
 
 namespace teleop::app {
 
-/// A metric as read from metrics.json: key (nested objects flattened as "a.b") and value
+/// A metric of metrics.json: key (nested objects flattened as "a.b") and value
 /// (nullopt for JSON null).
 using MetricEntry = std::pair<std::string, std::optional<double>>;
 
@@ -32,17 +33,10 @@ struct TrialResult {
 /// per-run constants (the seed, already a column; the freehand reference figures).
 const std::vector<std::string>& excluded_metric_keys();
 
-/// The parts of a metrics.json document a batch uses.
-struct ParsedMetrics {
-  std::string outcome;                 ///< "outcome" (empty when absent)
-  std::optional<double> wall_seconds;  ///< "wall_seconds"
-  std::vector<MetricEntry> metrics;    ///< every other numeric or null value, in order,
-                                       ///< without excluded_metric_keys()
-};
-
-/// Parses metrics.json text (a JSON object; nested objects are flattened with '.', arrays,
-/// strings and booleans are skipped). Throws std::runtime_error on malformed JSON.
-ParsedMetrics parse_metrics_json(const std::string& text);
+/// The results.csv metrics of a run, from what its RunWriter wrote to metrics.json: every
+/// numeric or null entry in order (an object's members as "key.member"), without
+/// excluded_metric_keys().
+std::vector<MetricEntry> metric_entries(const RunMetrics& metrics);
 
 /// Sorts results by sweep point, then scenario order, then seed.
 void sort_results(std::vector<TrialResult>& results);
@@ -72,6 +66,9 @@ struct ResultsRow {
   std::string outcome;
   int point = 0;  ///< set by the reader from the point folder the file is in
 };
+
+/// The metric columns of results.csv text (its header after scenario,trial,seed,outcome).
+std::vector<std::string> results_csv_metric_columns(const std::string& text);
 
 /// Parses results.csv text (only the first four columns). Throws std::runtime_error naming
 /// `name` and the line on malformed input.

@@ -150,9 +150,8 @@ void run_trial(const Scenario& scenario, const BlockRegistry& registry,
     Session session(scenario, registry, resource_dir);
     RunWriter writer(dir, scenario, logs);
     r.wall_seconds = run_session(session, writer, /*async=*/false);
-    ParsedMetrics m = parse_metrics_json(read_text_file(dir + "/metrics.json"));
-    r.outcome = m.outcome;
-    r.metrics = std::move(m.metrics);
+    r.outcome = to_string(session.outcome());  // in memory: metrics.json is for users and --merge
+    r.metrics = metric_entries(writer.metrics());
   } catch (const std::exception& e) {
     r.outcome = "error";
     r.error = e.what();

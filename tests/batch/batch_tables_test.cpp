@@ -1,4 +1,4 @@
-// Batch tables: quantiles, metrics.json parsing, results.csv columns, summary.json statistics.
+// Batch tables: quantiles, in-memory trial metrics, results.csv columns, summary.json statistics.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -31,22 +31,37 @@ TEST(BatchQuantile, EdgeCases) {
   EXPECT_DOUBLE_EQ(quantile_sorted({1, 3}, 0.5), 2.0);
 }
 
-TEST(BatchMetrics, ParsesInOrderWithoutExcludedKeys) {
-  const ParsedMetrics m = parse_metrics_json(
-      "{\n  \"scenario\": \"x\",\n  \"outcome\": \"safety_stop\",\n  \"seed\": 3,\n"
-      "  \"wall_seconds\": 0.25,\n  \"real_time_factor\": 40,\n  \"md_N\": 1.5,\n"
-      "  \"human_mean_N\": -7.25,\n  \"peak_force_N\": null,\n  \"hw\": {\"rms_m\": 2e-3},\n"
-      "  \"list\": [1, 2], \"flag\": true, \"events\": 4\n}\n");
-  EXPECT_EQ(m.outcome, "safety_stop");
-  ASSERT_TRUE(m.wall_seconds.has_value());
-  EXPECT_DOUBLE_EQ(*m.wall_seconds, 0.25);
-  ASSERT_EQ(m.metrics.size(), 4u);
-  EXPECT_EQ(m.metrics[0].first, "md_N");
-  EXPECT_EQ(m.metrics[1].first, "peak_force_N");
-  EXPECT_FALSE(m.metrics[1].second.has_value());
-  EXPECT_EQ(m.metrics[2].first, "hw.rms_m");
-  EXPECT_EQ(m.metrics[3].first, "events");
-  EXPECT_THROW(parse_metrics_json("{\"a\": }"), std::runtime_error);
+TEST(BatchMetrics, InMemoryInOrderWithoutExcludedKeys) {
+  RunMetrics m = {
+      {"scenario", "\"x\"", std::nullopt, false, {}},
+      {"outcome", "\"safety_stop\"", std::nullopt, false, {}},
+      {"seed", "3", 3.0, true, {}},
+      metric_number("wall_seconds", 0.25),
+      metric_number("real_time_factor", 40),
+      metric_number("md_N", 1.5),
+      metric_number("human_mean_N", -7.25),
+      metric_number("peak_force_N", std::nan("")),
+      {"traits", "{\"gain\": 0.002}", std::nullopt, false, {metric_number("gain", 2e-3)}},
+      {"note", "\"open loop\"", std::nullopt, false, {}},
+      {"events", "4", 4.0, true, {}}};
+  const std::vector<MetricEntry> e = metric_entries(m);
+  ASSERT_EQ(e.size(), 4u);
+  EXPECT_EQ(e[0].first, "md_N");
+  EXPECT_DOUBLE_EQ(*e[0].second, 1.5);
+  EXPECT_EQ(e[1].first, "peak_force_N");
+  EXPECT_FALSE(e[1].second.has_value());  // null in metrics.json: an empty results.csv cell
+  EXPECT_EQ(e[2].first, "traits.gain");
+  EXPECT_EQ(e[3].first, "events");
+  EXPECT_DOUBLE_EQ(*e[3].second, 4.0);
+  // metrics.json of the same entries: the text --merge reads back.
+  EXPECT_EQ(metrics_json({m[5], m[7], m[8]}),
+            "{\n  \"md_N\": 1.5,\n  \"peak_force_N\": null,\n  \"traits\": {\"gain\": 0.002}\n}\n");
+}
+
+TEST(BatchMetrics, ResultsCsvMetricColumns) {
+  EXPECT_EQ(results_csv_metric_columns("scenario,trial,seed,outcome,md_N,events\nA,0,1,x,1,2\n"),
+            (std::vector<std::string>{"md_N", "events"}));
+  EXPECT_TRUE(results_csv_metric_columns("scenario,trial,seed,outcome\n").empty());
 }
 
 TrialResult result(int s, const char* stem, int k, const char* outcome,
