@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "teleop/engine/run_writer.h"
+
 namespace teleop::app {
 
 namespace {
@@ -105,24 +107,7 @@ const std::vector<std::string>& summary_outcomes() {
   return o;
 }
 
-std::string json_quote(const std::string& s) {
-  std::string o = "\"";
-  for (const char c : s) {
-    if (c == '"' || c == '\\') {
-      o += '\\';
-      o += c;
-    } else if (c == '\n') {
-      o += "\\n";
-    } else if (static_cast<unsigned char>(c) < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      o += buf;
-    } else {
-      o += c;
-    }
-  }
-  return o + "\"";
-}
+std::string json_quote(const std::string& s) { return teleop::json_quote(s, true); }
 
 std::string scenarios_json(const std::vector<std::string>& scenarios,
                            const std::vector<TrialResult>& results) {

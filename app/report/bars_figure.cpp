@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <tuple>
 
 #include "figure_style.h"
 #include "plot_items.h"
@@ -87,20 +88,9 @@ void draw_metric(QCustomPlot* plot, QCPAxisRect* rect, const std::vector<Scenari
 bool write_bars_figure(const std::vector<ScenarioBars>& scenarios, const QString& path) {
   if (scenarios.empty()) return false;
   std::unique_ptr<QCustomPlot> plot(make_plot());
-  plot->plotLayout()->clear();
-  plot->plotLayout()->addElement(
-      0, 0,
-      new QCPTextElement(plot.get(),
-                         QStringLiteral("Deviation from the freehand reference: ours vs the paper"),
-                         figure_font(18, true)));
-  auto* panels = new QCPLayoutGrid;
-  plot->plotLayout()->addElement(1, 0, panels);
-  auto* left = new QCPAxisRect(plot.get());
-  auto* right = new QCPAxisRect(plot.get());
-  panels->addElement(0, 0, left);
-  panels->addElement(0, 1, right);
-  style_axis_rect(left, 15);
-  style_axis_rect(right, 15);
+  QCPAxisRect *left = nullptr, *right = nullptr;
+  std::tie(left, right) = two_panel_layout(
+      plot.get(), QStringLiteral("Deviation from the freehand reference: ours vs the paper"));
   draw_metric(plot.get(), left, scenarios, &ScenarioBars::md,
               QStringLiteral("MD: |mean force − freehand mean| [N]"), true);
   draw_metric(plot.get(), right, scenarios, &ScenarioBars::delta_fmax,

@@ -99,6 +99,20 @@ QFont figure_font(double point_size, bool bold) {
   return font;
 }
 
+std::pair<QCPAxisRect*, QCPAxisRect*> two_panel_layout(QCustomPlot* plot, const QString& title) {
+  plot->plotLayout()->clear();
+  plot->plotLayout()->addElement(0, 0, new QCPTextElement(plot, title, figure_font(18, true)));
+  auto* panels = new QCPLayoutGrid;
+  plot->plotLayout()->addElement(1, 0, panels);
+  auto* left = new QCPAxisRect(plot);
+  auto* right = new QCPAxisRect(plot);
+  panels->addElement(0, 0, left);
+  panels->addElement(0, 1, right);
+  style_axis_rect(left, 15);
+  style_axis_rect(right, 15);
+  return {left, right};
+}
+
 void style_axis_rect(QCPAxisRect* rect, double font_pt) {
   rect->setupFullAxesBox(true);
   const QPen axis_pen(QColor(30, 30, 30), 1.4);

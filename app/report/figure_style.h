@@ -6,6 +6,7 @@
 #include <QString>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 class QCustomPlot;
@@ -63,6 +64,9 @@ QFont figure_font(double point_size, bool bold = false);
 /// Styles an axis rect like a journal figure: white, boxed, light dotted grid, inward ticks,
 /// labelled bottom/left axes at `font_pt`.
 void style_axis_rect(QCPAxisRect* rect, double font_pt = 15);
+/// Clears `plot`'s layout and lays out `title` (bold, 18 pt) above two side-by-side axis rects
+/// styled with style_axis_rect(); returns {left, right}.
+std::pair<QCPAxisRect*, QCPAxisRect*> two_panel_layout(QCustomPlot* plot, const QString& title);
 /// Styles a legend: white, thin grey frame, figure font.
 void style_legend(QCPLegend* legend, double font_pt = 14);
 /// Moves the plot's legend out of the axis rect into a borderless row above it (below a title

@@ -3,6 +3,9 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QUrl>
+#include <algorithm>
+#include <iterator>
+#include <utility>
 
 #include "html_population.h"
 #include "html_tables.h"
@@ -57,28 +60,21 @@ QString list_items(const std::vector<QString>& items) {
 QString report_style() { return QString::fromUtf8(kStyle); }
 
 QString html_escape(const QString& text) {
+  static const std::pair<char16_t, QLatin1StringView> kEntities[] = {
+      {u'&', QLatin1StringView("&amp;")},
+      {u'<', QLatin1StringView("&lt;")},
+      {u'>', QLatin1StringView("&gt;")},
+      {u'"', QLatin1StringView("&quot;")},
+      {u'\'', QLatin1StringView("&#39;")}};
   QString out;
   out.reserve(text.size());
   for (const QChar c : text) {
-    switch (c.unicode()) {
-      case '&':
-        out += QStringLiteral("&amp;");
-        break;
-      case '<':
-        out += QStringLiteral("&lt;");
-        break;
-      case '>':
-        out += QStringLiteral("&gt;");
-        break;
-      case '"':
-        out += QStringLiteral("&quot;");
-        break;
-      case '\'':
-        out += QStringLiteral("&#39;");
-        break;
-      default:
-        out += c;
-    }
+    const auto* e = std::find_if(std::begin(kEntities), std::end(kEntities),
+                                 [c](const auto& entity) { return entity.first == c.unicode(); });
+    if (e != std::end(kEntities))
+      out += e->second;
+    else
+      out += c;
   }
   return out;
 }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <memory>
 #include <set>
+#include <tuple>
 
 #include "batch_data.h"
 #include "figure_style.h"
@@ -223,24 +224,13 @@ bool write_paired_figure(const PairedView& view, const QString& path) {
     all.push_back(p.right);
   }
   const int n = static_cast<int>(view.points.size());
-  plot->plotLayout()->clear();
-  plot->plotLayout()->addElement(
-      0, 0,
-      new QCPTextElement(plot.get(),
-                         QStringLiteral("Per operator: %1 in %2 vs %3 — %2 below %3 for %4 of %5 "
-                                        "operators")
-                             .arg(view.metric_name, view.right_label, view.left_label)
-                             .arg(below)
-                             .arg(n),
-                         figure_font(18, true)));
-  auto* grid = new QCPLayoutGrid;
-  plot->plotLayout()->addElement(1, 0, grid);
-  auto* slope = new QCPAxisRect(plot.get());
-  auto* scatter = new QCPAxisRect(plot.get());
-  grid->addElement(0, 0, slope);
-  grid->addElement(0, 1, scatter);
-  style_axis_rect(slope, 15);
-  style_axis_rect(scatter, 15);
+  QCPAxisRect *slope = nullptr, *scatter = nullptr;
+  std::tie(slope, scatter) = two_panel_layout(
+      plot.get(), QStringLiteral("Per operator: %1 in %2 vs %3 — %2 below %3 for %4 of %5 "
+                                 "operators")
+                      .arg(view.metric_name, view.right_label, view.left_label)
+                      .arg(below)
+                      .arg(n));
   const QCPRange range = padded_range(all);
   const QColor down(0x00, 0x72, 0xB2), up(kReferenceColor);
   // Left: one line per operator, left scenario to right scenario.

@@ -134,29 +134,29 @@ ReportFigures write_figures(const Batch& batch) {
                           "saturation active in the representative trial.")
                .arg(trial_label(*rep))
                .arg(f.others.size()));
+      // A figure of the representative trial's log, `<prefix>-<name>.png`.
+      const auto trial_figure = [&](const char* prefix, auto write, const QString& what,
+                                    const QString& caption) {
+        const QString file = QStringLiteral("%1-%2.png").arg(QLatin1String(prefix), name);
+        save(file, write(stem, trial_label(*rep), f.representative, dir + "/figures/" + file),
+             label + what, caption.arg(trial_label(*rep)));
+      };
       if (scenario_letter(stem) == 'C' || scenario_letter(stem) == 'D') {
-        const QString file = QStringLiteral("device-force-%1.png").arg(name);
-        save(file,
-             write_device_force_figure(stem, trial_label(*rep), f.representative,
-                                       dir + "/figures/" + file),
-             label + QStringLiteral(": force rendered on the device"),
-             QStringLiteral("Force rendered on the haptic device f_h (device frame), components "
-                            "and magnitude, representative trial (%1); dashed: the device's "
-                            "3.3 N force limit; orange: saturation active.")
-                 .arg(trial_label(*rep)));
+        trial_figure("device-force", write_device_force_figure,
+                     QStringLiteral(": force rendered on the device"),
+                     QStringLiteral("Force rendered on the haptic device f_h (device frame), "
+                                    "components and magnitude, representative trial (%1); "
+                                    "dashed: the device's 3.3 N force limit; orange: saturation "
+                                    "active."));
       }
       if (has_passivity(f.representative)) {
-        const QString file = QStringLiteral("passivity-%1.png").arg(name);
-        save(file,
-             write_passivity_figure(stem, trial_label(*rep), f.representative,
-                                    dir + "/figures/" + file),
-             label + QStringLiteral(": passivity energies"),
-             QStringLiteral("Time-domain passivity at the master port, representative trial (%1): "
-                            "energy the operator put into the loop (E_in) and got back (E_out), "
-                            "the observer energy E_obs (budget minus output; >= 0 means the loop "
-                            "is passive seen from the operator) and the energy the passivity "
-                            "controller dissipated (E_diss).")
-                 .arg(trial_label(*rep)));
+        trial_figure("passivity", write_passivity_figure, QStringLiteral(": passivity energies"),
+                     QStringLiteral("Time-domain passivity at the master port, representative "
+                                    "trial (%1): energy the operator put into the loop (E_in) and "
+                                    "got back (E_out), the observer energy E_obs (budget minus "
+                                    "output; >= 0 means the loop is passive seen from the "
+                                    "operator) and the energy the passivity controller "
+                                    "dissipated (E_diss)."));
       }
       f.others.clear();  // the stacked figure shows the representative trials only
       f.others.shrink_to_fit();

@@ -6,6 +6,7 @@
 #include <openssl/x509v3.h>
 
 #include <filesystem>
+#include <utility>
 #include <vector>
 
 #include "openssl_util.h"
@@ -15,21 +16,20 @@ namespace teleop::net::keystore {
 using namespace detail;
 namespace fs = std::filesystem;
 
+namespace {
+constexpr std::pair<Role, const char*> kRoleNames[] = {
+    {Role::kMaster, "master"}, {Role::kRemote, "remote"}, {Role::kObserver, "observer"}};
+}  // namespace
+
 const char* to_string(Role r) noexcept {
-  switch (r) {
-    case Role::kMaster:
-      return "master";
-    case Role::kRemote:
-      return "remote";
-    case Role::kObserver:
-      return "observer";
-  }
+  for (const auto& [role, name] : kRoleNames)
+    if (role == r) return name;
   return "?";
 }
 
 Role parse_role(const std::string& name) {
-  for (Role r : {Role::kMaster, Role::kRemote, Role::kObserver})
-    if (name == to_string(r)) return r;
+  for (const auto& [role, text] : kRoleNames)
+    if (name == text) return role;
   throw KeystoreError("unknown role '" + name + "'; expected master, remote or observer");
 }
 
