@@ -16,7 +16,8 @@ gtest_discover_tests(net_tests TEST_PREFIX "net." DISCOVERY_TIMEOUT 60)
 
 # One master per remote (session binding) and the DDS Security keystore (docs/network.md).
 if(TARGET teleop_net)
-  add_executable(net_security_tests session_binding_test.cpp keystore_test.cpp)
+  add_executable(net_security_tests session_binding_test.cpp keystore_test.cpp
+    dds_conversion_test.cpp)
   target_include_directories(net_security_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/net/src)
   target_link_libraries(net_security_tests PRIVATE teleop_net teleop_keystore teleop_net_types
                         GTest::gtest_main)
