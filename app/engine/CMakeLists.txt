@@ -7,6 +7,7 @@ add_library(teleop_engine SHARED
   src/remote_query.cpp
   src/scenario_loader.cpp
   src/scenario_writer.cpp
+  src/scenario_sections.cpp
   src/session.cpp
   src/master_station.cpp
   src/event_log.cpp
@@ -18,6 +19,7 @@ add_library(teleop_engine SHARED
   src/metrics.cpp
   src/handwriting.cpp
   src/run_writer.cpp
+  src/tick_fields.cpp
   src/async_writer.cpp
 )
 target_include_directories(teleop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
