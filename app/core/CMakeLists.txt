@@ -2,6 +2,7 @@
 # Depends on Eigen only: no Qt, no Simbody (checked by tests/layering).
 add_library(teleop_core STATIC
   src/param.cpp
+  src/param_fields.cpp
   src/names.cpp
   src/clock.cpp
   src/mapping.cpp

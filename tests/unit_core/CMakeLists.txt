@@ -5,6 +5,7 @@ add_executable(unit_core_tests
   contact_classifier_test.cpp
   spsc_ring_test.cpp
   param_test.cpp
+  param_fields_test.cpp
   safety_supervisor_test.cpp
   passivity_test.cpp
   teleop_modes_test.cpp)

@@ -25,16 +25,18 @@ BlockKind block_kind_from_string(const std::string& s);
 /// 3: FeedbackInputs p_d/saturated, FeedbackOutputs energy_tank_J (scenario D), capabilities.
 inline constexpr int kBlockApiVersion = 3;
 
-/// Identity and parameter table of one block implementation.
+/// Identity and parameter table of one block implementation. The members left out of a
+/// designated initializer ({.id = ..., .params = ...}) are empty (the `{}`s keep
+/// -Wmissing-field-initializers quiet for them).
 struct BlockInfo {
   std::string id;  ///< short id used in scenarios, e.g. "admittance"
   BlockKind kind = BlockKind::kController;
   std::string version;      ///< semantic version of the implementation
   std::string description;  ///< one sentence
-  ParamTable params;        ///< parameters accepted in the scenario section
+  ParamTable params{};      ///< parameters accepted in the scenario section
   /// What front ends may ask of the block without knowing its id (keys in `capability`); in the
   /// metadata JSON as "capabilities". A block without a key simply lacks that capability.
-  std::map<std::string, std::string> capabilities;
+  std::map<std::string, std::string> capabilities{};
 };
 
 /// Capability keys a block may declare (BlockInfo::capabilities), with what the value means.
