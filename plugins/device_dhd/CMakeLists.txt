@@ -9,9 +9,8 @@
 function(teleop_dhd_library target sdk_include)
   set(dir ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   find_package(Threads REQUIRED)
-  add_library(${target} STATIC ${dir}/src/dhd_device.cpp)
-  target_include_directories(${target} PUBLIC ${dir}/include PRIVATE ${sdk_include})
-  target_link_libraries(${target} PUBLIC teleop_core PRIVATE ${ARGN} Threads::Threads)
+  teleop_add_block_library(${target} SOURCES ${dir}/src/dhd_device.cpp INCLUDE_DIR ${dir}/include
+    PRIVATE_INCLUDES ${sdk_include} PRIVATE_LINKS ${ARGN} Threads::Threads)
 endfunction()
 
 set(FORCEDIMENSION_ROOT "" CACHE PATH "Force Dimension SDK root (include/drdc.h, lib/.../libdrd)")

@@ -8,9 +8,8 @@
 # tests/devices (the same source, so CI runs it without hardware).
 function(teleop_openhaptics_library target hd_include hd_library)
   set(dir ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
-  add_library(${target} STATIC ${dir}/src/openhaptics_device.cpp)
-  target_include_directories(${target} PUBLIC ${dir}/include PRIVATE ${hd_include})
-  target_link_libraries(${target} PUBLIC teleop_core PRIVATE ${hd_library})
+  teleop_add_block_library(${target} SOURCES ${dir}/src/openhaptics_device.cpp
+    INCLUDE_DIR ${dir}/include PRIVATE_INCLUDES ${hd_include} PRIVATE_LINKS ${hd_library})
 endfunction()
 
 set(OPENHAPTICS_ROOT "" CACHE PATH "OpenHaptics SDK root (include/HD/hd.h, lib/libHD.so)")

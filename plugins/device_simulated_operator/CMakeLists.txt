@@ -5,22 +5,12 @@
 find_library(HERSHEYFONT_LIBRARY NAMES hersheyfont REQUIRED)
 find_path(HERSHEYFONT_INCLUDE_DIR hersheyfont.h REQUIRED)
 
-# Qt-free block library.
-add_library(teleop_operator STATIC
-  src/glyphs.cpp
-  src/params.cpp
-  src/population.cpp
-  src/hand_operator.cpp
-  src/haptic_device.cpp
-  src/simulated_operator.cpp
-  src/freehand.cpp
-)
-target_include_directories(teleop_operator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
-                                           PRIVATE ${HERSHEYFONT_INCLUDE_DIR})
-target_link_libraries(teleop_operator PUBLIC teleop_core PRIVATE ${HERSHEYFONT_LIBRARY})
-
 teleop_add_plugin(device_simulated_operator
   LIBRARY teleop_operator
+  LIBRARY_SOURCES src/glyphs.cpp src/params.cpp src/population.cpp src/hand_operator.cpp
+                  src/haptic_device.cpp src/simulated_operator.cpp src/freehand.cpp
+  PRIVATE_INCLUDES ${HERSHEYFONT_INCLUDE_DIR}
+  PRIVATE_LINKS ${HERSHEYFONT_LIBRARY}
   INFO_HEADER teleop/operator/simulated_operator.h
   INFO_FUNCTION teleop::op::block_info
   FACTORY teleop::op::create_device)

@@ -4,12 +4,9 @@
 #   teleop-vstylus-panel         the pad's widgets (QtWidgets), a private shared library in
 #                                lib/teleop-console/ that the plugin dlopen()s only when the GUI
 #                                asks for the panel: the headless console never loads QtWidgets.
-add_library(teleop_virtual_stylus STATIC src/virtual_stylus.cpp)
-target_include_directories(teleop_virtual_stylus PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(teleop_virtual_stylus PUBLIC teleop_core)
-
 teleop_add_plugin(device_virtual_stylus
   LIBRARY teleop_virtual_stylus
+  LIBRARY_SOURCES src/virtual_stylus.cpp
   INFO_HEADER teleop/virtual_stylus/virtual_stylus.h
   INFO_FUNCTION teleop::vstylus::block_info
   SOURCES plugin.cpp)

@@ -1,9 +1,8 @@
-add_library(teleop_ideal_point STATIC src/ideal_point.cpp)
-target_include_directories(teleop_ideal_point PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(teleop_ideal_point PUBLIC teleop_core)
-
+# remote_ideal_point: the analytic plant (a kinematic point against a spring-damper wall).
+# Qt-free library + thin Qt plugin.
 teleop_add_plugin(remote_ideal_point
   LIBRARY teleop_ideal_point
+  LIBRARY_SOURCES src/ideal_point.cpp
   INFO_HEADER teleop/ideal_point/ideal_point.h
   INFO_FUNCTION teleop::ideal_point::block_info
   FACTORY teleop::ideal_point::make_remote)

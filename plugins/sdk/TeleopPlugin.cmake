@@ -1,5 +1,32 @@
+# teleop_add_block_library(<target>
+#     SOURCES <src>...                      the Qt-free block implementation (a static library)
+#     [INCLUDE_DIR <dir>]                   its public headers (default: ./include)
+#     [LINKS <targets>...]                  public dependencies besides teleop_core
+#     [PRIVATE_LINKS <targets>...]          private ones (vendor SDKs, libraries of the .cpp only)
+#     [PRIVATE_INCLUDES <dirs>...])         private include directories
+#
+# The Qt-free library of a plugin; teleop_add_plugin(LIBRARY_SOURCES) calls it, and so do the
+# haptic adapters that are also built against fake SDKs in tests/devices.
+function(teleop_add_block_library target)
+  cmake_parse_arguments(L "" "INCLUDE_DIR" "SOURCES;LINKS;PRIVATE_LINKS;PRIVATE_INCLUDES" ${ARGN})
+  if(NOT L_SOURCES)
+    message(FATAL_ERROR "teleop_add_block_library(${target}): SOURCES is required")
+  endif()
+  if(NOT L_INCLUDE_DIR)
+    set(L_INCLUDE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  endif()
+  add_library(${target} STATIC ${L_SOURCES})
+  target_include_directories(${target} PUBLIC ${L_INCLUDE_DIR} PRIVATE ${L_PRIVATE_INCLUDES})
+  target_link_libraries(${target} PUBLIC teleop_core ${L_LINKS} PRIVATE ${L_PRIVATE_LINKS})
+endfunction()
+
 # teleop_add_plugin(<kind>_<name>
-#     LIBRARY <qt-free library target>      the block implementation
+#     LIBRARY <qt-free library target>      the block implementation: an existing target, or
+#     [LIBRARY_SOURCES <src>...]            with these, the one to create (teleop_add_block_library:
+#     [LINKS <targets>...]                    LINKS, PRIVATE_LINKS, INCLUDE_DIR and PRIVATE_INCLUDES
+#     [PRIVATE_LINKS <targets>...]            are passed on)
+#     [INCLUDE_DIR <dir>]
+#     [PRIVATE_INCLUDES <dirs>...]
 #     INFO_HEADER <header>                  declares the BlockInfo function and the factory
 #     INFO_FUNCTION <ns::function>          returns the BlockInfo (id, kind, version, params)
 #     FACTORY <ns::function>                (values, ctx) -> std::unique_ptr<block>
@@ -11,9 +38,20 @@
 # from plugins/sdk/src/plugin_main.cpp.in for the interface of <kind> (the target's prefix);
 # SOURCES is for a plugin that does more than forward create() (e.g. one with a GUI panel).
 function(teleop_add_plugin target)
-  cmake_parse_arguments(P "" "LIBRARY;INFO_HEADER;INFO_FUNCTION;FACTORY" "SOURCES" ${ARGN})
+  cmake_parse_arguments(P "" "LIBRARY;INFO_HEADER;INFO_FUNCTION;FACTORY;INCLUDE_DIR"
+                        "SOURCES;LIBRARY_SOURCES;LINKS;PRIVATE_LINKS;PRIVATE_INCLUDES" ${ARGN})
   if(P_FACTORY AND P_SOURCES OR NOT P_FACTORY AND NOT P_SOURCES)
     message(FATAL_ERROR "teleop_add_plugin(${target}): give FACTORY or SOURCES, not both")
+  endif()
+  if(NOT P_LIBRARY)
+    message(FATAL_ERROR "teleop_add_plugin(${target}): LIBRARY is required")
+  endif()
+  if(P_LIBRARY_SOURCES)
+    teleop_add_block_library(${P_LIBRARY} SOURCES ${P_LIBRARY_SOURCES} INCLUDE_DIR "${P_INCLUDE_DIR}"
+      LINKS ${P_LINKS} PRIVATE_LINKS ${P_PRIVATE_LINKS} PRIVATE_INCLUDES ${P_PRIVATE_INCLUDES})
+  elseif(P_LINKS OR P_PRIVATE_LINKS OR P_INCLUDE_DIR OR P_PRIVATE_INCLUDES)
+    message(FATAL_ERROR "teleop_add_plugin(${target}): LINKS, PRIVATE_LINKS, INCLUDE_DIR and "
+                        "PRIVATE_INCLUDES go with LIBRARY_SOURCES")
   endif()
   file(REMOVE ${TELEOP_PLUGIN_OUTPUT_DIR}/${target}.unavailable.json)  # built after all
   file(RELATIVE_PATH to_libdir /${TELEOP_PLUGIN_SUBDIR} /${CMAKE_INSTALL_LIBDIR})

@@ -10,6 +10,8 @@
 #include <thread>
 #include <utility>
 
+#include "teleop/core/servo_adapter.h"
+
 namespace teleop {
 
 double ServoLink::steady_seconds() noexcept {
@@ -149,6 +151,28 @@ void copy_text(std::array<char, 160>& dst, const char* src) noexcept {
   dst.fill('\0');
   if (src == nullptr) return;
   std::strncpy(dst.data(), src, dst.size() - 1);
+}
+
+ServoLinkedDevice::Config servo_device_config(double force_limit, double device_limit,
+                                              double stale_timeout, int engage_bit, int clutch_bit,
+                                              bool toggle) noexcept {
+  ServoLinkedDevice::Config c;
+  c.force_limit = force_limit > 0.0 && force_limit < device_limit ? force_limit : device_limit;
+  c.stale_timeout = stale_timeout;
+  c.engage_bit = engage_bit;
+  c.clutch_bit = clutch_bit;
+  c.toggle = toggle;
+  return c;
+}
+
+ServoSample first_servo_sample(ServoLink& link, const std::string& block, const char* loop,
+                               const std::string& device) {
+  ServoSample first;
+  if (!link.wait_first_sample(first, 1.0)) {
+    throw ConfigError(block + ": the servo " + loop + " did not run within 1 s");
+  }
+  if (first.error) throw ConfigError(block + ": " + device + ": " + first.text.data());
+  return first;
 }
 
 }  // namespace teleop

@@ -1,30 +1,34 @@
 #include "teleop/admittance/admittance_filter.h"
 
 #include <cmath>
-#include <string>
 #include <unsupported/Eigen/MatrixFunctions>
+
+#include "teleop/core/param_fields.h"
 
 namespace teleop::admittance {
 
-ParamTable AdmittanceFilter::param_table() {
+namespace {
+using Params = AdmittanceFilter::Params;
+
+ParamFields<Params> fields() {
   return {
-      vec3_param("mass", "kg", Vec3::Constant(2.0), 1e-3, 1e4,
-                 "Admittance virtual mass M_d per end-effector axis."),
-      vec3_param("damping", "N s/m", Vec3::Constant(70.0), 0.0, 1e6,
-                 "Admittance damping K_D per end-effector axis (critical: 2 sqrt(K_P M_d))."),
-      vec3_param("stiffness", "N/m", Vec3::Constant(500.0), 0.0, 1e7,
-                 "Admittance stiffness K_P per end-effector axis."),
-      vec3_param("desired_force", "N", Vec3::Zero(), -1e3, 1e3,
-                 "Desired exerted force f_d in the end-effector frame (0: pure compliance)."),
+      field("mass", "kg", &Params::mass, 1e-3, 1e4,
+            "Admittance virtual mass M_d per end-effector axis."),
+      field("damping", "N s/m", &Params::damping, 0.0, 1e6,
+            "Admittance damping K_D per end-effector axis (critical: 2 sqrt(K_P M_d))."),
+      field("stiffness", "N/m", &Params::stiffness, 0.0, 1e7,
+            "Admittance stiffness K_P per end-effector axis."),
+      field("desired_force", "N", &Params::desired_force, -1e3, 1e3,
+            "Desired exerted force f_d in the end-effector frame (0: pure compliance)."),
   };
 }
+}  // namespace
+
+ParamTable AdmittanceFilter::param_table() { return teleop::param_table(fields()); }
 
 AdmittanceFilter::Params AdmittanceFilter::params_from(const ParamValues& values, double dt) {
   Params p;
-  p.mass = values.vec3("mass");
-  p.damping = values.vec3("damping");
-  p.stiffness = values.vec3("stiffness");
-  p.desired_force = values.vec3("desired_force");
+  store_params(fields(), values, p);
   p.dt = dt;
   return p;
 }
@@ -50,20 +54,8 @@ AdmittanceFilter::AdmittanceFilter(const Params& p) : params_(p) {
   if (!(p.dt > 0.0) || !std::isfinite(p.dt)) {
     throw ConfigError("admittance: the sample period must be positive (check rate_hz)");
   }
+  check_params("admittance", fields(), p);
   for (int j = 0; j < 3; ++j) {
-    const std::string axis = std::string(" (axis ") + "xyz"[j] + ")";
-    if (!(p.mass[j] > 0.0) || !std::isfinite(p.mass[j])) {
-      throw ConfigError("admittance: parameter 'mass' must be positive" + axis);
-    }
-    if (!(p.damping[j] >= 0.0) || !std::isfinite(p.damping[j])) {
-      throw ConfigError("admittance: parameter 'damping' must be >= 0" + axis);
-    }
-    if (!(p.stiffness[j] >= 0.0) || !std::isfinite(p.stiffness[j])) {
-      throw ConfigError("admittance: parameter 'stiffness' must be >= 0" + axis);
-    }
-    if (!std::isfinite(p.desired_force[j])) {
-      throw ConfigError("admittance: parameter 'desired_force' must be finite" + axis);
-    }
     zoh_[static_cast<size_t>(j)] = zoh_transition(p.mass[j], p.damping[j], p.stiffness[j], p.dt);
   }
 }

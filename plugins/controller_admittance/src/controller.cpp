@@ -10,12 +10,12 @@ double period(const BlockContext& ctx) {
 }  // namespace
 
 BlockInfo block_info() {
-  BlockInfo info;
-  info.id = "admittance";
-  info.kind = BlockKind::kController;
-  info.version = "1.0.0";
-  info.description =
-      "Admittance control with tool gravity compensation and per-axis reference saturation.";
+  BlockInfo info{.id = "admittance",
+                 .kind = BlockKind::kController,
+                 .version = "1.0.0",
+                 .description =
+                     "Admittance control with tool gravity compensation and per-axis "
+                     "reference saturation."};
   for (auto table : {AdmittanceFilter::param_table(), ToolGravityCompensation::param_table(),
                      ReferenceSaturation::param_table()}) {
     info.params.insert(info.params.end(), table.begin(), table.end());
@@ -38,27 +38,17 @@ void AdmittanceController::reset(const Pose& current) noexcept {
   filter_.reset();
   saturation_.reset();
   p_c_ = current.p;
-  last_p_h_ = current.p;
-  last_q_h_ = current.q;
-  last_R_ = current.q.normalized().toRotationMatrix();
-  last_force_.setZero();
+  held_ = {current.p, current.q, current.q.normalized().toRotationMatrix(), Vec3::Zero()};
 }
 
 void AdmittanceController::step(const ControllerInputs& in, ControllerOutputs& out) noexcept {
-  if (in.q_e.coeffs().allFinite() && in.q_e.squaredNorm() > 1e-12) {
-    last_R_ = in.q_e.normalized().toRotationMatrix();
-  }
-  const Mat3& R = last_R_;
-  if (all_finite(in.p_h)) last_p_h_ = in.p_h;
-  if (in.q_h.coeffs().allFinite() && in.q_h.squaredNorm() > 1e-12) last_q_h_ = in.q_h.normalized();
-
-  const Wrench comp = gravity_.compensate(in.sensor, R);
-  if (all_finite(comp.force)) last_force_ = comp.force;
-  const Vec3 force_ee = last_force_;
+  held_.update(in, gravity_);
+  const Mat3& R = held_.R;
+  const Vec3 force_ee = held_.force_ee;
   const Vec3 force_base = R * force_ee;
 
   ReferenceSaturation::Outputs sat;
-  saturation_.step({last_p_h_, force_base, p_c_, R}, sat);
+  saturation_.step({held_.p_h, force_base, p_c_, R}, sat);
 
   AdmittanceFilter::Outputs adm;
   filter_.step({-force_ee}, adm);  // exerted force = - measured reaction
@@ -66,7 +56,7 @@ void AdmittanceController::step(const ControllerInputs& in, ControllerOutputs& o
 
   out.p_d = sat.p_d;
   out.p_c = p_c_;
-  out.q_c = last_q_h_;
+  out.q_c = held_.q_h;
   out.error_ee = adm.error;
   out.error_rate_ee = adm.error_rate;
   out.force_ee = force_ee;

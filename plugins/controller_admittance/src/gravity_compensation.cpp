@@ -1,34 +1,34 @@
 #include "teleop/admittance/gravity_compensation.h"
 
-#include <cmath>
+#include "teleop/core/param_fields.h"
 
 namespace teleop::admittance {
 
-ParamTable ToolGravityCompensation::param_table() {
+namespace {
+using Params = ToolGravityCompensation::Params;
+
+ParamFields<Params> fields() {
   return {
-      scalar_param("tool.mass", "kg", 0.0, 0.0, 100.0,
-                   "Mass of the tool carried by the F/T sensor (removed from the reading)."),
-      vec3_param("tool.com", "m", Vec3::Zero(), -2.0, 2.0,
-                 "Tool centre of mass in the sensor (= end-effector) frame."),
-      vec3_param("gravity", "m/s^2", Vec3(0.0, 0.0, -9.81), -100.0, 100.0,
-                 "Gravity acceleration in the robot base frame."),
+      field("tool.mass", "kg", &Params::tool_mass, 0.0, 100.0,
+            "Mass of the tool carried by the F/T sensor (removed from the reading)."),
+      field("tool.com", "m", &Params::tool_com, -2.0, 2.0,
+            "Tool centre of mass in the sensor (= end-effector) frame."),
+      field("gravity", "m/s^2", &Params::gravity, -100.0, 100.0,
+            "Gravity acceleration in the robot base frame."),
   };
 }
+}  // namespace
+
+ParamTable ToolGravityCompensation::param_table() { return teleop::param_table(fields()); }
 
 ToolGravityCompensation::Params ToolGravityCompensation::params_from(const ParamValues& values) {
   Params p;
-  p.tool_mass = values.scalar("tool.mass");
-  p.tool_com = values.vec3("tool.com");
-  p.gravity = values.vec3("gravity");
+  store_params(fields(), values, p);
   return p;
 }
 
 ToolGravityCompensation::ToolGravityCompensation(const Params& p) : params_(p) {
-  if (!(p.tool_mass >= 0.0) || !std::isfinite(p.tool_mass)) {
-    throw ConfigError("admittance: parameter 'tool.mass' must be a finite value >= 0");
-  }
-  if (!all_finite(p.tool_com)) throw ConfigError("admittance: parameter 'tool.com' must be finite");
-  if (!all_finite(p.gravity)) throw ConfigError("admittance: parameter 'gravity' must be finite");
+  check_params("admittance", fields(), p);
 }
 
 Wrench ToolGravityCompensation::compensate(const Wrench& sensor,

@@ -2,33 +2,36 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
+
+#include "teleop/core/param_fields.h"
 
 namespace teleop::admittance {
 
-ParamTable ReferenceSaturation::param_table() {
+namespace {
+using Params = ReferenceSaturation::Params;
+
+ParamFields<Params> fields() {
   return {
-      bool_param("saturation.enabled", true,
-                 "Saturate the motion reference when the contact force exceeds the threshold."),
-      vec3_param("saturation.threshold", "N", Vec3::Constant(12.0), 1e-3, 1e4,
-                 "Activation threshold f_th per robot base axis."),
-      vec3_param("saturation.env_stiffness", "N/m", Vec3::Constant(1e4), 1.0, 1e9,
-                 "Estimated environment stiffness K_e per robot base axis."),
-      scalar_param("saturation.release_fraction", "", 0.8, 0.0, 1.0,
-                   "An axis may release once its force is below this fraction of f_th."),
-      scalar_param("saturation.release_hold", "s", 0.05, 0.0, 10.0,
-                   "Time the release condition must hold before the axis releases."),
+      field("saturation.enabled", &Params::enabled,
+            "Saturate the motion reference when the contact force exceeds the threshold."),
+      field("saturation.threshold", "N", &Params::threshold, 1e-3, 1e4,
+            "Activation threshold f_th per robot base axis."),
+      field("saturation.env_stiffness", "N/m", &Params::env_stiffness, 1.0, 1e9,
+            "Estimated environment stiffness K_e per robot base axis."),
+      field("saturation.release_fraction", "", &Params::release_fraction, 0.0, 1.0,
+            "An axis may release once its force is below this fraction of f_th."),
+      field("saturation.release_hold", "s", &Params::release_hold_s, 0.0, 10.0,
+            "Time the release condition must hold before the axis releases."),
   };
 }
+}  // namespace
+
+ParamTable ReferenceSaturation::param_table() { return teleop::param_table(fields()); }
 
 ReferenceSaturation::Params ReferenceSaturation::params_from(const ParamValues& values,
                                                              const Vec3& kp, double dt) {
   Params p;
-  p.enabled = values.flag("saturation.enabled");
-  p.threshold = values.vec3("saturation.threshold");
-  p.env_stiffness = values.vec3("saturation.env_stiffness");
-  p.release_fraction = values.scalar("saturation.release_fraction");
-  p.release_hold_s = values.scalar("saturation.release_hold");
+  store_params(fields(), values, p);
   p.admittance_stiffness = kp;
   p.dt = dt;
   return p;
@@ -36,24 +39,12 @@ ReferenceSaturation::Params ReferenceSaturation::params_from(const ParamValues& 
 
 ReferenceSaturation::ReferenceSaturation(const Params& p) : params_(p) {
   if (!(p.dt > 0.0)) throw ConfigError("admittance: the sample period must be positive");
-  for (int j = 0; j < 3; ++j) {
-    if (!(p.threshold[j] > 0.0) || !std::isfinite(p.threshold[j])) {
-      throw ConfigError("admittance: parameter 'saturation.threshold' must be positive");
-    }
-    if (!(p.env_stiffness[j] > 0.0) || !std::isfinite(p.env_stiffness[j])) {
-      throw ConfigError("admittance: parameter 'saturation.env_stiffness' must be positive");
-    }
-    if (p.enabled && !(p.admittance_stiffness[j] > 0.0)) {
-      throw ConfigError(
-          "admittance: parameter 'stiffness' must be positive on every axis when "
-          "saturation.enabled is true (K_eq = K_P K_e / (K_P + K_e) would be 0)");
-    }
-  }
-  if (!(p.release_fraction >= 0.0 && p.release_fraction <= 1.0)) {
-    throw ConfigError("admittance: parameter 'saturation.release_fraction' must be in [0, 1]");
-  }
-  if (!(p.release_hold_s >= 0.0) || !std::isfinite(p.release_hold_s)) {
-    throw ConfigError("admittance: parameter 'saturation.release_hold' must be >= 0");
+  check_params("admittance", fields(), p);
+  // K_eq = K_P K_e / (K_P + K_e) needs K_P > 0 on every axis the saturation may latch.
+  if (p.enabled && !(p.admittance_stiffness.minCoeff() > 0.0)) {
+    throw ConfigError(
+        "admittance: parameter 'stiffness' must be positive on every axis when "
+        "saturation.enabled is true (K_eq = K_P K_e / (K_P + K_e) would be 0)");
   }
   hold_ticks_ = std::max(1L, std::lround(p.release_hold_s / p.dt));
 }

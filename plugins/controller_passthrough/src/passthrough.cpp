@@ -1,6 +1,6 @@
 #include "teleop/passthrough/passthrough.h"
 
-#include "teleop/admittance/gravity_compensation.h"
+#include "teleop/admittance/held_inputs.h"
 
 namespace teleop::passthrough {
 
@@ -14,53 +14,39 @@ class PassthroughController final : public Controller {
   explicit PassthroughController(const ToolGravityCompensation::Params& p) : gravity_(p) {}
 
   void reset(const Pose& current) noexcept override {
-    last_p_ = current.p;
-    last_q_ = current.q.normalized();
-    last_R_ = last_q_.toRotationMatrix();
-    last_force_.setZero();
+    const Quat q = current.q.normalized();
+    held_ = {current.p, q, q.toRotationMatrix(), Vec3::Zero()};
   }
 
   void step(const ControllerInputs& in, ControllerOutputs& out) noexcept override {
     // Non-finite inputs are replaced by the last finite ones (as the admittance controller does).
-    if (in.q_e.coeffs().allFinite() && in.q_e.squaredNorm() > 1e-12) {
-      last_R_ = in.q_e.normalized().toRotationMatrix();
-    }
-    if (all_finite(in.p_h)) last_p_ = in.p_h;
-    if (in.q_h.coeffs().allFinite() && in.q_h.squaredNorm() > 1e-12) last_q_ = in.q_h.normalized();
-    const Wrench comp = gravity_.compensate(in.sensor, last_R_);
-    if (all_finite(comp.force)) last_force_ = comp.force;
-
-    out.p_d = last_p_;
-    out.p_c = last_p_;
-    out.q_c = last_q_;
+    held_.update(in, gravity_);
+    out.p_d = held_.p_h;
+    out.p_c = held_.p_h;
+    out.q_c = held_.q_h;
     out.error_ee.setZero();
     out.error_rate_ee.setZero();
-    out.force_ee = last_force_;
-    out.force_base = last_R_ * last_force_;
+    out.force_ee = held_.force_ee;
+    out.force_base = held_.R * held_.force_ee;
     out.saturated = {false, false, false};
     out.activations = 0;
   }
 
  private:
   ToolGravityCompensation gravity_;
-  Vec3 last_p_ = Vec3::Zero();
-  Quat last_q_ = Quat::Identity();
-  Mat3 last_R_ = Mat3::Identity();
-  Vec3 last_force_ = Vec3::Zero();
+  admittance::HeldInputs held_;
 };
 
 }  // namespace
 
 BlockInfo block_info() {
-  BlockInfo info;
-  info.id = "passthrough";
-  info.kind = BlockKind::kController;
-  info.version = "1.0.0";
-  info.description =
-      "No interaction control: the command is the operator's pose (p_c = p_d = p_h); reports the "
-      "gravity-compensated measured force.";
-  info.params = ToolGravityCompensation::param_table();
-  return info;
+  return {.id = "passthrough",
+          .kind = BlockKind::kController,
+          .version = "1.0.0",
+          .description =
+              "No interaction control: the command is the operator's pose (p_c = p_d = p_h); "
+              "reports the gravity-compensated measured force.",
+          .params = ToolGravityCompensation::param_table()};
 }
 
 std::unique_ptr<Controller> make_controller(const ParamValues& values, const BlockContext&) {

@@ -8,9 +8,10 @@
 #include <atomic>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
 #include <string>
 #include <thread>
+
+#include "teleop/core/servo_adapter.h"
 
 namespace teleop::dhd {
 
@@ -199,8 +200,7 @@ void Connection::servo_main() noexcept {
   }
 }
 
-std::mutex g_mutex;                // factories only (never the tick or servo path)
-std::weak_ptr<Connection> g_open;  // the process's open device, shared by its Devices
+SharedConnection<Connection> g_connection;  // the process's open device, shared by its Devices
 
 /// The ServoLinkedDevice of a connection that runs its servo cycles on the test's thread.
 class ManualDevice final : public ServoLinkedDevice {
@@ -215,26 +215,41 @@ class ManualDevice final : public ServoLinkedDevice {
   Connection* connection_;
 };
 
-ParamTable param_table() {
+/// The block's parameters.
+struct Settings {
+  long long device_index = -1;
+  std::string calibration = "require";
+  double force_limit = 0.0;
+  int engage_button = 0;
+  int clutch_button = -1;
+  bool toggle = true;
+  long long servo_rate = 1000;
+  bool realtime = true;
+  double stale_timeout = 0.005;
+  double command_timeout = 0.02;
+  double ramp_time = 0.01;
+};
+
+ParamFields<Settings> fields() {
+  using S = Settings;
   return {
-      int_param("device_index", "", -1, -1, 15, "Device to open (-1: the first available one)"),
-      string_param("calibration", "require", {"require", "auto"},
-                   "require: refuse an uncalibrated device; auto: let DRD calibrate it (the "
-                   "device moves by itself!)"),
-      scalar_param("force_limit", "N", 0.0, 0.0, 50.0,
-                   "Force clamp (0: the device's own limit, dhdGetMaxForce or the datasheet's)"),
-      int_param("engage_button", "", 0, 0, 31, "Button that engages teleoperation (0: the first)"),
-      int_param("clutch_button", "", -1, -1, 31,
-                "Button that disengages while held, to reposition (-1: none)"),
-      string_param("engage_mode", "toggle", {"toggle", "hold"},
-                   "toggle: each press engages/disengages; hold: engaged while pressed"),
-      int_param("servo_rate", "Hz", 1000, 200, 10000, "Rate of the adapter's servo thread"),
-      bool_param("realtime", true, "Run the servo thread SCHED_FIFO when permitted"),
-      scalar_param("stale_timeout", "s", 0.005, 0.001, 0.1,
-                   "A servo sample older than this is invalid (the servo loop stalled)"),
-      scalar_param("command_timeout", "s", 0.02, 0.002, 1.0,
-                   "No force command for longer (the console stalled): the force ramps to zero"),
-      scalar_param("ramp_time", "s", 0.01, 0.0, 1.0, "Duration of that ramp to zero"),
+      field("device_index", "", &S::device_index, -1, 15,
+            "Device to open (-1: the first available one)"),
+      field("calibration", &S::calibration, {"require", "auto"},
+            "require: refuse an uncalibrated device; auto: let DRD calibrate it (the device moves "
+            "by itself!)"),
+      field("force_limit", "N", &S::force_limit, 0.0, 50.0,
+            "Force clamp (0: the device's own limit, dhdGetMaxForce or the datasheet's)"),
+      field("engage_button", "", &S::engage_button, 0, 31,
+            "Button that engages teleoperation (0: the first)"),
+      field("clutch_button", "", &S::clutch_button, -1, 31,
+            "Button that disengages while held, to reposition (-1: none)"),
+      engage_mode_field(&S::toggle),
+      field("servo_rate", "Hz", &S::servo_rate, 200, 10000, "Rate of the adapter's servo thread"),
+      field("realtime", &S::realtime, "Run the servo thread SCHED_FIFO when permitted"),
+      stale_timeout_field(&S::stale_timeout),
+      command_timeout_field(&S::command_timeout),
+      ramp_time_field(&S::ramp_time),
   };
 }
 
@@ -273,51 +288,40 @@ double nominal_force(int type) noexcept {
 }
 
 BlockInfo block_info() {
-  BlockInfo info;
-  info.id = "dhd";
-  info.kind = BlockKind::kDevice;
-  info.version = "0.1.0";
-  info.description =
-      "Force Dimension omega.x / delta.x / sigma.x and Novint Falcon through the DHD API: pose "
-      "in H_b, buttons as engage/clutch, force feedback clamped to the device's limit";
-  info.params = param_table();
-  return info;
+  return {.id = "dhd",
+          .kind = BlockKind::kDevice,
+          .version = "0.1.0",
+          .description =
+              "Force Dimension omega.x / delta.x / sigma.x and Novint Falcon through the DHD API: "
+              "pose in H_b, buttons as engage/clutch, force feedback clamped to the device's limit",
+          .params = param_table(fields())};
 }
 
 std::unique_ptr<Device> create_device(const ParamValues& values, const BlockContext&,
                                       const Hooks& hooks) {
-  const ParamValues v = resolve_params(kBlock, param_table(), values);
-  ConnectionKey key{v.integer("device_index"), v.text("calibration"),       v.integer("servo_rate"),
-                    v.flag("realtime"),        v.scalar("command_timeout"), v.scalar("ramp_time")};
-  std::lock_guard<std::mutex> lock(g_mutex);
-  std::shared_ptr<Connection> c = g_open.lock();
-  if (c && !(c->key() == key && c->manual() == hooks.manual_servo)) {
-    throw ConfigError(std::string(kBlock) + ": the " + c->name() +
-                      " is already open in this process with other settings (device_index, "
-                      "calibration, servo_rate, realtime, command_timeout, ramp_time); close "
-                      "the other scenario first");
-  }
-  const double force_limit = v.scalar("force_limit");
-  if (!c) {
-    ServoLinkParams lp;
-    lp.command_timeout = key.command_timeout;
-    lp.ramp_time = key.ramp_time;
-    c = std::make_shared<Connection>(key, lp, hooks);
-    c->open(force_limit);  // on a throw the Connection's destructor closes what was opened
-    c->start();
-    ServoSample first;
-    if (!c->link().wait_first_sample(first, 1.0))
-      throw ConfigError(std::string(kBlock) + ": the servo thread did not run within 1 s");
-    if (first.error)
-      throw ConfigError(std::string(kBlock) + ": the " + c->name() + ": " + first.text.data());
-    g_open = c;
-  }
-  ServoLinkedDevice::Config dc;
-  dc.force_limit = force_limit > 0.0 && force_limit < c->limit() ? force_limit : c->limit();
-  dc.stale_timeout = v.scalar("stale_timeout");
-  dc.engage_bit = static_cast<int>(v.integer("engage_button"));
-  dc.clutch_bit = static_cast<int>(v.integer("clutch_button"));
-  dc.toggle = v.text("engage_mode") == "toggle";
+  const Settings s = read_params(kBlock, fields(), values);
+  const ConnectionKey key{s.device_index, s.calibration,     s.servo_rate,
+                          s.realtime,     s.command_timeout, s.ramp_time};
+  std::shared_ptr<Connection> c = g_connection.get(
+      [&](const Connection& open) {
+        return open.key() == key && open.manual() == hooks.manual_servo;
+      },
+      [](const Connection& open) {
+        return std::string(kBlock) + ": the " + open.name() +
+               " is already open in this process with other settings (device_index, "
+               "calibration, servo_rate, realtime, command_timeout, ramp_time); close the other "
+               "scenario first";
+      },
+      [&] {
+        auto fresh = std::make_shared<Connection>(
+            key, ServoLinkParams{0.0, key.command_timeout, key.ramp_time}, hooks);
+        fresh->open(s.force_limit);  // on a throw the Connection's destructor closes it again
+        fresh->start();
+        first_servo_sample(fresh->link(), kBlock, "thread", "the " + fresh->name());
+        return fresh;
+      });
+  const ServoLinkedDevice::Config dc = servo_device_config(
+      s.force_limit, c->limit(), s.stale_timeout, s.engage_button, s.clutch_button, s.toggle);
   if (c->manual()) return std::make_unique<ManualDevice>(std::move(c), dc);
   ServoLink& link = c->link();
   return std::make_unique<ServoLinkedDevice>(std::move(c), link, dc);

@@ -6,9 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <mutex>
 #include <string>
 #include <thread>
+
+#include "teleop/core/servo_adapter.h"
 
 namespace teleop::openhaptics {
 
@@ -172,26 +173,50 @@ HDCallbackCode Connection::cycle() noexcept {
   return HD_CALLBACK_CONTINUE;
 }
 
-std::mutex g_mutex;                // factories only (never the tick or servo path)
-std::weak_ptr<Connection> g_open;  // the process's open device, shared by its Devices
+SharedConnection<Connection> g_connection;  // the process's open device, shared by its Devices
 
-ParamTable param_table() {
+/// Waits (at most 0.5 s) for an automatic calibration update after the first sample; manual
+/// input will not come. Throws ConfigError with the SDK's error or the calibration hint.
+void wait_calibrated(Connection& c, ServoSample first) {
+  for (int i = 0; i < 500 && !first.error && !first.calibrated; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    c.link().latest(first, 1e300);
+  }
+  if (first.error)
+    throw ConfigError(std::string(kBlock) + ": " + c.model() + ": " + first.text.data());
+  if (!first.calibrated) {
+    throw ConfigError(std::string(kBlock) + ": the " + c.model() +
+                      " is not calibrated: " + first.text.data() + "; then start again");
+  }
+}
+
+/// The block's parameters.
+struct Settings {
+  std::string device_name;
+  double force_limit = 0.0;
+  int engage_button = 1;
+  int clutch_button = 2;
+  bool toggle = true;
+  double stale_timeout = 0.005;
+  double command_timeout = 0.02;
+  double ramp_time = 0.01;
+};
+
+ParamFields<Settings> fields() {
+  using S = Settings;
   return {
-      string_param("device_name", "", {},
-                   "Device name from Touch Setup (empty: the default device)"),
-      scalar_param("force_limit", "N", 0.0, 0.0, 50.0,
-                   "Force clamp (0: the device's own HD_NOMINAL_MAX_FORCE; never above it)"),
-      int_param("engage_button", "", 1, 1, 4,
-                "Stylus button that engages teleoperation (1: HD_DEVICE_BUTTON_1)"),
-      int_param("clutch_button", "", 2, 0, 4,
-                "Stylus button that disengages while held, to reposition (0: none)"),
-      string_param("engage_mode", "toggle", {"toggle", "hold"},
-                   "toggle: each press engages/disengages; hold: engaged while pressed"),
-      scalar_param("stale_timeout", "s", 0.005, 0.001, 0.1,
-                   "A servo sample older than this is invalid (the servo loop stalled)"),
-      scalar_param("command_timeout", "s", 0.02, 0.002, 1.0,
-                   "No force command for longer (the console stalled): the force ramps to zero"),
-      scalar_param("ramp_time", "s", 0.01, 0.0, 1.0, "Duration of that ramp to zero"),
+      field("device_name", &S::device_name, {},
+            "Device name from Touch Setup (empty: the default device)"),
+      field("force_limit", "N", &S::force_limit, 0.0, 50.0,
+            "Force clamp (0: the device's own HD_NOMINAL_MAX_FORCE; never above it)"),
+      field("engage_button", "", &S::engage_button, 1, 4,
+            "Stylus button that engages teleoperation (1: HD_DEVICE_BUTTON_1)"),
+      field("clutch_button", "", &S::clutch_button, 0, 4,
+            "Stylus button that disengages while held, to reposition (0: none)"),
+      engage_mode_field(&S::toggle),
+      stale_timeout_field(&S::stale_timeout),
+      command_timeout_field(&S::command_timeout),
+      ramp_time_field(&S::ramp_time),
   };
 }
 
@@ -207,59 +232,37 @@ Pose pose_from_hd_transform(const double m[16]) noexcept {
 }
 
 BlockInfo block_info() {
-  BlockInfo info;
-  info.id = "openhaptics";
-  info.kind = BlockKind::kDevice;
-  info.version = "0.1.0";
-  info.description =
-      "3D Systems Touch / Touch X / Phantom through the OpenHaptics HD API: stylus pose, buttons "
-      "as engage/clutch, force feedback clamped to the device's nominal peak";
-  info.params = param_table();
-  return info;
+  return {.id = "openhaptics",
+          .kind = BlockKind::kDevice,
+          .version = "0.1.0",
+          .description =
+              "3D Systems Touch / Touch X / Phantom through the OpenHaptics HD API: stylus pose, "
+              "buttons as engage/clutch, force feedback clamped to the device's nominal peak",
+          .params = param_table(fields())};
 }
 
 std::unique_ptr<Device> create_device(const ParamValues& values, const BlockContext&,
                                       const Hooks& hooks) {
-  const ParamValues v = resolve_params(kBlock, param_table(), values);
-  ConnectionKey key{v.text("device_name"), v.scalar("command_timeout"), v.scalar("ramp_time")};
-  std::lock_guard<std::mutex> lock(g_mutex);
-  std::shared_ptr<Connection> c = g_open.lock();
-  if (c && !(c->key() == key)) {
-    throw ConfigError(std::string(kBlock) + ": the " + c->model() +
-                      " is already open in this process with other settings (device_name, "
-                      "command_timeout, ramp_time); close the other scenario first");
-  }
-  if (!c) {
-    ServoLinkParams lp;
-    lp.command_timeout = key.command_timeout;
-    lp.ramp_time = key.ramp_time;
-    c = std::make_shared<Connection>(key, lp, hooks.clock);
-    c->open();  // on a throw the Connection's destructor closes what was opened
-    ServoSample first;
-    if (!c->link().wait_first_sample(first, 1.0))
-      throw ConfigError(std::string(kBlock) + ": the servo loop did not run within 1 s");
-    if (first.error)
-      throw ConfigError(std::string(kBlock) + ": " + c->model() + ": " + first.text.data());
-    // An automatic calibration update may take a few cycles; manual input will not come.
-    for (int i = 0; i < 500 && !first.error && !first.calibrated; ++i) {
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
-      c->link().latest(first, 1e300);
-    }
-    if (first.error)
-      throw ConfigError(std::string(kBlock) + ": " + c->model() + ": " + first.text.data());
-    if (!first.calibrated) {
-      throw ConfigError(std::string(kBlock) + ": the " + c->model() +
-                        " is not calibrated: " + first.text.data() + "; then start again");
-    }
-    g_open = c;
-  }
-  ServoLinkedDevice::Config dc;
-  const double limit = v.scalar("force_limit");
-  dc.force_limit = limit > 0.0 && limit < c->peak_force() ? limit : c->peak_force();
-  dc.stale_timeout = v.scalar("stale_timeout");
-  dc.engage_bit = static_cast<int>(v.integer("engage_button")) - 1;
-  dc.clutch_bit = static_cast<int>(v.integer("clutch_button")) - 1;
-  dc.toggle = v.text("engage_mode") == "toggle";
+  const Settings s = read_params(kBlock, fields(), values);
+  const ConnectionKey key{s.device_name, s.command_timeout, s.ramp_time};
+  std::shared_ptr<Connection> c = g_connection.get(
+      [&](const Connection& open) { return open.key() == key; },
+      [](const Connection& open) {
+        return std::string(kBlock) + ": the " + open.model() +
+               " is already open in this process with other settings (device_name, "
+               "command_timeout, ramp_time); close the other scenario first";
+      },
+      [&] {
+        auto fresh = std::make_shared<Connection>(
+            key, ServoLinkParams{0.0, key.command_timeout, key.ramp_time}, hooks.clock);
+        fresh->open();  // on a throw the Connection's destructor closes it again
+        wait_calibrated(*fresh, first_servo_sample(fresh->link(), kBlock, "loop", fresh->model()));
+        return fresh;
+      });
+  // HD_DEVICE_BUTTON_n is bit n - 1.
+  const ServoLinkedDevice::Config dc =
+      servo_device_config(s.force_limit, c->peak_force(), s.stale_timeout, s.engage_button - 1,
+                          s.clutch_button - 1, s.toggle);
   ServoLink& link = c->link();
   return std::make_unique<ServoLinkedDevice>(std::move(c), link, dc);
 }

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "teleop/core/param_fields.h"
 #include "teleop/recording/h5.h"
 
 namespace teleop::replay {
@@ -165,32 +166,42 @@ bool is_episode(const std::string& file) {
   };
   return ends(".h5") || ends(".hdf5");
 }
+
+/// The block's parameters.
+struct Settings {
+  std::string file;
+  double engage_at = 0.0;
+};
+
+ParamFields<Settings> fields() {
+  return {
+      path_field("file", &Settings::file,
+                 "stylus CSV recording or HDF5 episode (.h5); relative paths resolve against the "
+                 "scenario"),
+      field("engage_at", "s", &Settings::engage_at, 0.0, 86400.0,
+            "time from which teleoperation is engaged (an episode with /raw/engaged replays its "
+            "recorded clutch instead)"),
+  };
+}
 }  // namespace
 
 BlockInfo block_info() {
-  BlockInfo info;
-  info.id = "replay";
-  info.kind = BlockKind::kDevice;
-  info.version = "1.1.0";
-  info.description =
-      "Plays back a recorded stylus stream (CSV t,x,y,z,qx,qy,qz,qw, or the /raw/ stylus of an "
-      "HDF5 episode), sample-and-hold";
-  info.params = {
-      path_param("file", "",
-                 "stylus CSV recording or HDF5 episode (.h5); relative paths resolve against the "
-                 "scenario"),
-      scalar_param("engage_at", "s", 0.0, 0.0, 86400.0,
-                   "time from which teleoperation is engaged (an episode with /raw/engaged replays "
-                   "its recorded clutch instead)"),
-  };
-  return info;
+  return {.id = "replay",
+          .kind = BlockKind::kDevice,
+          .version = "1.1.0",
+          .description =
+              "Plays back a recorded stylus stream (CSV t,x,y,z,qx,qy,qz,qw, or the /raw/ stylus "
+              "of an HDF5 episode), sample-and-hold",
+          .params = param_table(fields())};
 }
 
 std::unique_ptr<Device> make_device(const ParamValues& values, const BlockContext& ctx) {
-  const std::string& file = values.text("file");
-  if (file.empty()) throw ConfigError("device.file: a stylus CSV file or HDF5 episode is required");
+  // Before read_params(): its check of an empty path would say less.
+  if (!values.contains("file") || values.text("file").empty())
+    throw ConfigError("device.file: a stylus CSV file or HDF5 episode is required");
+  const Settings s = read_params("device.replay", fields(), values);
   return std::make_unique<ReplayDevice>(
-      is_episode(file) ? read_stylus_h5(file) : read_stylus_csv(file), values.scalar("engage_at"),
+      is_episode(s.file) ? read_stylus_h5(s.file) : read_stylus_csv(s.file), s.engage_at,
       ctx.rate_hz);
 }
 

@@ -3,79 +3,110 @@
 #include <cmath>
 #include <numbers>
 
+#include "teleop/core/param_fields.h"
+
 namespace teleop::op {
 
-ParamTable operator_param_table() {
-  const OperatorParams d;  // the defaults live in params.h and population.cpp
-  const auto& w = d.writing;
-  const auto& p = d.press;
-  const auto& e = d.perception;
-  const auto& v = d.device;
-  ParamTable table = {
-      string_param("mode", "device", {"device", "freehand"},
-                   "device: the hand holds the stylus of the haptic device model and aims for "
-                   "population.target_force * population.device_force_ratio; freehand: a pen on "
-                   "a force-sensed board, device model off (no force limit, encoder, end stops, "
-                   "apparent mass), aims for population.target_force"),
-      string_param("text", w.text, {}, "Text to write, as single-stroke Hershey glyphs"),
-      string_param("font", w.font, {"futural", "rowmans", "scripts", "cursive"},
-                   "Single-stroke Hershey font (hershey-fonts-data)"),
-      scalar_param("lift_height", "m", w.lift_height, 0.0, 0.05,
-                   "Pen lift above the felt surface between strokes"),
-      scalar_param("settle_time", "s", w.settle_time, 0.0, 10.0,
-                   "Still time before engaging and starting to write"),
-      scalar_param("dwell_time", "s", w.dwell_time, 0.0, 2.0,
-                   "Pause after touchdown before the stroke starts"),
-      bool_param("repeat", w.repeat,
-                 "After the last stroke, write the text again over the first (soak runs)"),
-      vec3_param("start", "m", w.start, -1.0, 1.0,
-                 "Start stylus position in H_b; the text's baseline-left corner (x, y board "
-                 "plane, z board normal towards the operator)"),
-      scalar_param("hand.mass", "kg", d.hand.mass, 0.01, 5.0, "Effective hand-arm mass at the tip"),
-      scalar_param("press.approach_speed", "m/s", p.approach_speed, 0.001, 1.0,
-                   "Largest speed of the intended point towards the board"),
-      scalar_param("press.retract_speed", "m/s", p.retract_speed, 0.001, 1.0,
-                   "Largest speed of the intended point away from the board"),
-      scalar_param("press.contact_threshold", "N", p.contact_threshold, 0.01, 10.0,
-                   "Felt force the operator takes as touching the surface"),
-      bool_param("perception.vision", e.vision,
-                 "The operator watches the remote tool (a camera view delayed by "
-                 "population.vision_delay): a stroke starts once the tool is seen touching, a "
-                 "lift ends once it is seen off the surface"),
-      scalar_param("perception.approach_time", "s", e.approach_time, 0.01, 5.0,
-                   "Visually guided approach: while descending, the intended speed stays below "
-                   "touchdown_speed + seen tip height / approach_time"),
-      scalar_param("perception.touchdown_speed", "m/s", e.touchdown_speed, 0.001, 1.0,
-                   "Approach speed the operator keeps when the tool is seen at the surface"),
-      scalar_param("perception.vibration_hysteresis", "N", e.vibration_hysteresis, 0.01, 10.0,
-                   "Swing of the felt force that counts as one reversal of a vibrating stylus"),
-      scalar_param("perception.vibration_onset", "1/s", e.vibration_onset, 0.0, 100.0,
-                   "Felt-force reversal rate where the grip starts to stiffen"),
-      scalar_param("perception.vibration_full", "1/s", e.vibration_full, 0.1, 200.0,
-                   "Reversal rate at which the grip is stiffened by population.grip_stiffening"),
-      scalar_param("perception.vibration_time", "s", e.vibration_time, 0.01, 5.0,
-                   "Averaging time of the reversal rate"),
-      vec3_param("device.workspace", "m", v.workspace, 0.001, 2.0,
-                 "Device workspace box extents (x, y, z)"),
-      vec3_param("device.workspace_center", "m", v.workspace_center, -1.0, 1.0,
-                 "Centre of the workspace box in H_b"),
-      scalar_param("device.peak_force", "N", v.peak_force, 0.0, 100.0,
-                   "Peak force the device renders"),
-      scalar_param("device.continuous_force", "N", v.continuous_force, 0.0, 100.0,
-                   "RMS force the device sustains"),
-      scalar_param("device.thermal_time_constant", "s", v.thermal_time_constant, 0.0, 600.0,
-                   "Averaging time of the continuous-force limit (0 disables it)"),
-      scalar_param("device.resolution", "m", v.resolution, 0.0, 0.01,
-                   "Position resolution (quantisation step)"),
-      scalar_param("device.rate", "Hz", v.rate, 1.0, 10000.0, "Device servo/sample rate"),
-      scalar_param("device.apparent_mass", "kg", v.apparent_mass, 0.0, 5.0,
-                   "Apparent mass of the stylus/linkage at the tip"),
-      scalar_param("device.stop_stiffness", "N/m", v.stop_stiffness, 0.0, 1e5,
-                   "Stiffness of the mechanical end stops at the workspace boundary"),
+namespace {
+
+ParamFields<WritingParams> writing_fields() {
+  using W = WritingParams;
+  return {
+      field("text", &W::text, {}, "Text to write, as single-stroke Hershey glyphs"),
+      field("font", &W::font, {"futural", "rowmans", "scripts", "cursive"},
+            "Single-stroke Hershey font (hershey-fonts-data)"),
+      field("lift_height", "m", &W::lift_height, 0.0, 0.05,
+            "Pen lift above the felt surface between strokes"),
+      field("settle_time", "s", &W::settle_time, 0.0, 10.0,
+            "Still time before engaging and starting to write"),
+      field("dwell_time", "s", &W::dwell_time, 0.0, 2.0,
+            "Pause after touchdown before the stroke starts"),
+      field("repeat", &W::repeat,
+            "After the last stroke, write the text again over the first (soak runs)"),
+      field("start", "m", &W::start, -1.0, 1.0,
+            "Start stylus position in H_b; the text's baseline-left corner (x, y board plane, z "
+            "board normal towards the operator)"),
   };
-  for (ParamSpec& spec : population_param_table()) table.push_back(std::move(spec));
-  return table;
 }
+
+ParamFields<PressParams> press_fields() {
+  using P = PressParams;
+  return {
+      field("press.approach_speed", "m/s", &P::approach_speed, 0.001, 1.0,
+            "Largest speed of the intended point towards the board"),
+      field("press.retract_speed", "m/s", &P::retract_speed, 0.001, 1.0,
+            "Largest speed of the intended point away from the board"),
+      field("press.contact_threshold", "N", &P::contact_threshold, 0.01, 10.0,
+            "Felt force the operator takes as touching the surface"),
+  };
+}
+
+ParamFields<PerceptionParams> perception_fields() {
+  using E = PerceptionParams;
+  return {
+      field("perception.vision", &E::vision,
+            "The operator watches the remote tool (a camera view delayed by "
+            "population.vision_delay): a stroke starts once the tool is seen touching, a lift "
+            "ends once it is seen off the surface"),
+      field("perception.approach_time", "s", &E::approach_time, 0.01, 5.0,
+            "Visually guided approach: while descending, the intended speed stays below "
+            "touchdown_speed + seen tip height / approach_time"),
+      field("perception.touchdown_speed", "m/s", &E::touchdown_speed, 0.001, 1.0,
+            "Approach speed the operator keeps when the tool is seen at the surface"),
+      field("perception.vibration_hysteresis", "N", &E::vibration_hysteresis, 0.01, 10.0,
+            "Swing of the felt force that counts as one reversal of a vibrating stylus"),
+      field("perception.vibration_onset", "1/s", &E::vibration_onset, 0.0, 100.0,
+            "Felt-force reversal rate where the grip starts to stiffen"),
+      field("perception.vibration_full", "1/s", &E::vibration_full, 0.1, 200.0,
+            "Reversal rate at which the grip is stiffened by population.grip_stiffening"),
+      field("perception.vibration_time", "s", &E::vibration_time, 0.01, 5.0,
+            "Averaging time of the reversal rate"),
+  };
+}
+
+ParamFields<DeviceParams> device_fields() {
+  using V = DeviceParams;
+  return {
+      field("device.workspace", "m", &V::workspace, 0.001, 2.0,
+            "Device workspace box extents (x, y, z)"),
+      field("device.workspace_center", "m", &V::workspace_center, -1.0, 1.0,
+            "Centre of the workspace box in H_b"),
+      field("device.peak_force", "N", &V::peak_force, 0.0, 100.0, "Peak force the device renders"),
+      field("device.continuous_force", "N", &V::continuous_force, 0.0, 100.0,
+            "RMS force the device sustains"),
+      field("device.thermal_time_constant", "s", &V::thermal_time_constant, 0.0, 600.0,
+            "Averaging time of the continuous-force limit (0 disables it)"),
+      field("device.resolution", "m", &V::resolution, 0.0, 0.01,
+            "Position resolution (quantisation step)"),
+      field("device.rate", "Hz", &V::rate, 1.0, 10000.0, "Device servo/sample rate"),
+      field("device.apparent_mass", "kg", &V::apparent_mass, 0.0, 5.0,
+            "Apparent mass of the stylus/linkage at the tip"),
+      field("device.stop_stiffness", "N/m", &V::stop_stiffness, 0.0, 1e5,
+            "Stiffness of the mechanical end stops at the workspace boundary"),
+  };
+}
+
+ParamFields<OperatorParams> operator_fields() {
+  using O = OperatorParams;
+  return join<O>({
+      {choice_field("mode", &O::freehand, {{"device", false}, {"freehand", true}},
+                    "device: the hand holds the stylus of the haptic device model and aims for "
+                    "population.target_force * population.device_force_ratio; freehand: a pen on "
+                    "a force-sensed board, device model off (no force limit, encoder, end stops, "
+                    "apparent mass), aims for population.target_force")},
+      nested(&O::writing, writing_fields()),
+      nested(&O::hand, ParamFields<HandParams>{field("hand.mass", "kg", &HandParams::mass, 0.01,
+                                                     5.0, "Effective hand-arm mass at the tip")}),
+      nested(&O::press, press_fields()),
+      nested(&O::perception, perception_fields()),
+      nested(&O::device, device_fields()),
+      nested(&O::population, population_fields()),
+  });
+}
+
+}  // namespace
+
+ParamTable operator_param_table() { return param_table(operator_fields()); }
 
 namespace {
 /// The [low, most likely, high] of trait `name`.
@@ -88,45 +119,11 @@ const Vec3& range_of(const Population& pop, const char* name) {
 }  // namespace
 
 OperatorParams parse_operator_params(const ParamValues& values) {
-  for (const ParamSpec& spec : operator_param_table()) {
-    const std::string err = check_value(spec, values.get(spec.name));
-    if (!err.empty()) throw ConfigError("parameter '" + spec.name + "': " + err);
-  }
-  OperatorParams o;
-  o.freehand = values.text("mode") == "freehand";
-  auto& w = o.writing;
-  w.text = values.text("text");
-  w.font = values.text("font");
-  w.lift_height = values.scalar("lift_height");
-  w.settle_time = values.scalar("settle_time");
-  w.dwell_time = values.scalar("dwell_time");
-  w.repeat = values.flag("repeat");
-  w.start = values.vec3("start");
-  o.hand.mass = values.scalar("hand.mass");
-  auto& p = o.press;
-  p.approach_speed = values.scalar("press.approach_speed");
-  p.retract_speed = values.scalar("press.retract_speed");
-  p.contact_threshold = values.scalar("press.contact_threshold");
-  auto& e = o.perception;
-  e.vision = values.flag("perception.vision");
-  e.approach_time = values.scalar("perception.approach_time");
-  e.touchdown_speed = values.scalar("perception.touchdown_speed");
-  e.vibration_hysteresis = values.scalar("perception.vibration_hysteresis");
-  e.vibration_onset = values.scalar("perception.vibration_onset");
-  e.vibration_full = values.scalar("perception.vibration_full");
-  e.vibration_time = values.scalar("perception.vibration_time");
-  o.population = parse_population(values);
-  auto& v = o.device;
-  v.workspace = values.vec3("device.workspace");
-  v.workspace_center = values.vec3("device.workspace_center");
-  v.peak_force = values.scalar("device.peak_force");
-  v.continuous_force = values.scalar("device.continuous_force");
-  v.thermal_time_constant = values.scalar("device.thermal_time_constant");
-  v.resolution = values.scalar("device.resolution");
-  v.rate = values.scalar("device.rate");
-  v.apparent_mass = values.scalar("device.apparent_mass");
-  v.stop_stiffness = values.scalar("device.stop_stiffness");
-
+  const OperatorParams o = read_params("device.simulated_operator", operator_fields(), values);
+  const auto& e = o.perception;
+  const auto& v = o.device;
+  const Population& pop = o.population;
+  check_population(pop);
   if (v.continuous_force > v.peak_force) {
     throw ConfigError("parameter 'device.continuous_force' must not exceed 'device.peak_force'");
   }
@@ -135,7 +132,6 @@ OperatorParams parse_operator_params(const ParamValues& values) {
         "parameter 'perception.vibration_onset' must stay below 'perception.vibration_full'");
   }
   // Every operator the population can draw must be valid, so the checks use the ranges' ends.
-  const Population& pop = o.population;
   if (range_of(pop, "gain").z() * range_of(pop, "delay").z() >= 1.5) {
     throw ConfigError(
         "parameter 'population.gain': its high end times population.delay's high end must stay "

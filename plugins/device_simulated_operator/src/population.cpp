@@ -42,29 +42,35 @@ const std::vector<TraitSpec>& trait_table() {
   return table;
 }
 
-ParamTable population_param_table() {
-  ParamTable out;
-  for (const TraitSpec& t : trait_table()) {
-    out.push_back(vec3_param(std::string("population.") + t.name, t.unit,
-                             Vec3(t.low, t.likely, t.high), t.min, t.max,
-                             std::string(t.description) + "; [low, most likely, high] of a "
-                                                          "triangular draw, [x, x, x] pins it"));
+ParamFields<Population> population_fields() {
+  ParamFields<Population> out;
+  const std::size_t n = trait_table().size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const TraitSpec& t = trait_table()[i];
+    ParamField<Population> f;
+    f.spec = vec3_param(std::string("population.") + t.name, t.unit, Vec3(t.low, t.likely, t.high),
+                        t.min, t.max,
+                        std::string(t.description) +
+                            "; [low, most likely, high] of a triangular draw, [x, x, x] pins it");
+    f.store = [i, n](const ParamValue& v, Population& p) {
+      p.ranges.resize(n, Vec3::Zero());
+      param_io::assign(v, p.ranges[i]);
+    };
+    f.load = [i](const Population& p) { return param_io::value_of(p.ranges.at(i)); };
+    out.push_back(std::move(f));
   }
   return out;
 }
 
-Population parse_population(const ParamValues& values) {
-  Population p;
-  for (const TraitSpec& t : trait_table()) {
-    const std::string key = std::string("population.") + t.name;
-    const Vec3 r = values.vec3(key);
+void check_population(const Population& p) {
+  const auto& table = trait_table();
+  for (std::size_t i = 0; i < table.size(); ++i) {
+    const Vec3& r = p.ranges.at(i);
     if (!(r.x() <= r.y() && r.y() <= r.z())) {
-      throw ConfigError("parameter '" + key + "': expected [low, most likely, high] with low <= " +
-                        "most likely <= high");
+      throw ConfigError("parameter 'population." + std::string(table[i].name) +
+                        "': expected [low, most likely, high] with low <= most likely <= high");
     }
-    p.ranges.push_back(r);
   }
-  return p;
 }
 
 double triangular(double lo, double mode, double hi, double u) noexcept {

@@ -5,36 +5,24 @@
 
 namespace teleop::spacemouse {
 
-ParamTable rate_param_table() {
-  const RateParams d;
+ParamFields<RateParams> rate_fields() {
+  using P = RateParams;
   return {
-      scalar_param("full_scale", "counts", d.full_scale, 1.0, 1e5,
-                   "Raw libspnav value at full deflection of an axis"),
-      scalar_param("deadband", "", d.deadband, 0.0, 0.9,
-                   "Fraction of full scale ignored around rest on every axis"),
-      scalar_param("translation_speed", "m/s", d.translation_speed, 0.0, 2.0,
-                   "Stylus speed at full deflection"),
-      scalar_param("rotation_speed", "rad/s", d.rotation_speed, 0.0, 10.0,
-                   "Stylus angular speed at full twist (0 keeps the orientation fixed)"),
-      vec3_param("workspace", "m", d.workspace, 0.001, 10.0,
-                 "Box (x, y, z extents) around the start position the integrated stylus stays in"),
-      int_param("engage_button", "", d.engage_button, 0, 31,
-                "Button that engages teleoperation (0 is the first button)"),
-      string_param("engage_mode", "toggle", {"toggle", "hold"},
+      field("full_scale", "counts", &P::full_scale, 1.0, 1e5,
+            "Raw libspnav value at full deflection of an axis"),
+      field("deadband", "", &P::deadband, 0.0, 0.9,
+            "Fraction of full scale ignored around rest on every axis"),
+      field("translation_speed", "m/s", &P::translation_speed, 0.0, 2.0,
+            "Stylus speed at full deflection"),
+      field("rotation_speed", "rad/s", &P::rotation_speed, 0.0, 10.0,
+            "Stylus angular speed at full twist (0 keeps the orientation fixed)"),
+      field("workspace", "m", &P::workspace, 0.001, 10.0,
+            "Box (x, y, z extents) around the start position the integrated stylus stays in"),
+      field("engage_button", "", &P::engage_button, 0, 31,
+            "Button that engages teleoperation (0 is the first button)"),
+      choice_field("engage_mode", &P::toggle, {{"toggle", true}, {"hold", false}},
                    "toggle: each press engages/disengages; hold: engaged while pressed"),
   };
-}
-
-RateParams rate_params_from(const ParamValues& v) {
-  RateParams p;
-  p.full_scale = v.scalar("full_scale");
-  p.deadband = v.scalar("deadband");
-  p.translation_speed = v.scalar("translation_speed");
-  p.rotation_speed = v.scalar("rotation_speed");
-  p.workspace = v.vec3("workspace");
-  p.engage_button = static_cast<int>(v.integer("engage_button"));
-  p.toggle = v.text("engage_mode") == "toggle";
-  return p;
 }
 
 double RateInput::shape(double counts, double full_scale, double deadband) noexcept {

@@ -76,21 +76,18 @@ class SpaceMouseDevice final : public Device {
 }  // namespace
 
 BlockInfo block_info() {
-  BlockInfo info;
-  info.id = "spacemouse";
-  info.kind = BlockKind::kDevice;
-  info.version = "0.1.0";
-  info.description =
-      "3Dconnexion SpaceMouse via spacenavd/libspnav: 6-DoF rate control, engage button, no force "
-      "feedback";
-  info.params = rate_param_table();
-  return info;
+  return {.id = "spacemouse",
+          .kind = BlockKind::kDevice,
+          .version = "0.1.0",
+          .description =
+              "3Dconnexion SpaceMouse via spacenavd/libspnav: 6-DoF rate control, engage button, "
+              "no force feedback",
+          .params = param_table(rate_fields())};
 }
 
 std::unique_ptr<Device> create_device(const ParamValues& values, const BlockContext& ctx) {
-  const ParamValues v = resolve_params("device.spacemouse", rate_param_table(), values);
+  const RateParams p = read_params("device.spacemouse", rate_fields(), values);
   if (ctx.rate_hz <= 0) throw ConfigError("device.spacemouse: control rate must be positive");
-  const RateParams p = rate_params_from(v);
   if (g_open.exchange(true)) {
     throw ConfigError(
         "device.spacemouse: already open in this process (libspnav allows one connection)");

@@ -4,49 +4,42 @@
 #include <cmath>
 #include <cstring>
 
+#include "teleop/core/param_fields.h"
+
 namespace teleop::vstylus {
 
-ParamTable param_table() {
-  const Params d;
+namespace {
+ParamFields<Params> fields() {
   return {
-      vec3_param("start", "m", d.start, -10.0, 10.0,
-                 "Stylus start position in the device frame; headless runs (no pad) hold it"),
-      vec3_param("workspace", "m", d.workspace, 0.001, 10.0,
-                 "Box (x, y, z extents) around the start the stylus stays in (default: a Touch)"),
-      scalar_param("max_speed", "m/s", d.max_speed, 0.001, 10.0,
-                   "Speed limit of the stylus towards the pad's target: a mouse jump becomes a "
-                   "ramp at this speed"),
-      scalar_param("smoothing", "s", d.smoothing, 0.0, 2.0,
-                   "Time constant of the first-order filter on the pad's target (0: none)"),
-      scalar_param("force_limit", "N", d.force_limit, 0.0, 1e6,
-                   "Peak force the virtual device reports; feedback is clamped to it and the pad "
-                   "turns red near it"),
-      scalar_param("normal_step", "m", d.normal_step, 1e-5, 0.1,
-                   "Pad: board-normal (z) step per mouse-wheel notch or PageUp/PageDown/W/S"),
+      field("start", "m", &Params::start, -10.0, 10.0,
+            "Stylus start position in the device frame; headless runs (no pad) hold it"),
+      field("workspace", "m", &Params::workspace, 0.001, 10.0,
+            "Box (x, y, z extents) around the start the stylus stays in (default: a Touch)"),
+      field("max_speed", "m/s", &Params::max_speed, 0.001, 10.0,
+            "Speed limit of the stylus towards the pad's target: a mouse jump becomes a ramp at "
+            "this speed"),
+      field("smoothing", "s", &Params::smoothing, 0.0, 2.0,
+            "Time constant of the first-order filter on the pad's target (0: none)"),
+      field("force_limit", "N", &Params::force_limit, 0.0, 1e6,
+            "Peak force the virtual device reports; feedback is clamped to it and the pad turns "
+            "red near it"),
+      field("normal_step", "m", &Params::normal_step, 1e-5, 0.1,
+            "Pad: board-normal (z) step per mouse-wheel notch or PageUp/PageDown/W/S"),
   };
 }
+}  // namespace
 
-Params params_from(const ParamValues& v) {
-  Params p;
-  p.start = v.vec3("start");
-  p.workspace = v.vec3("workspace");
-  p.max_speed = v.scalar("max_speed");
-  p.smoothing = v.scalar("smoothing");
-  p.force_limit = v.scalar("force_limit");
-  p.normal_step = v.scalar("normal_step");
-  return p;
-}
+ParamTable param_table() { return teleop::param_table(fields()); }
 
 BlockInfo block_info() {
-  BlockInfo info;
-  info.id = "virtual_stylus";
-  info.kind = BlockKind::kDevice;
-  info.version = "0.1.0";
-  info.description =
-      "Stylus driven from the GUI's pad (mouse drag, wheel/keys for the normal, Engage button), "
-      "speed-limited inside a workspace box; shows the rendered force. Headless: holds still";
-  info.params = param_table();
-  return info;
+  return {.id = "virtual_stylus",
+          .kind = BlockKind::kDevice,
+          .version = "0.1.0",
+          .description =
+              "Stylus driven from the GUI's pad (mouse drag, wheel/keys for the normal, Engage "
+              "button), speed-limited inside a workspace box; shows the rendered force. Headless: "
+              "holds still",
+          .params = param_table()};
 }
 
 VirtualStylus::VirtualStylus(const Params& p, int rate_hz, std::shared_ptr<InputState> state)
@@ -145,12 +138,11 @@ void VirtualStylus::write(const Vec3& force) noexcept {
 
 std::unique_ptr<Device> create_device(const ParamValues& values, const BlockContext& ctx,
                                       std::shared_ptr<InputState> state) {
-  const ParamValues v = resolve_params("device.virtual_stylus", param_table(), values);
+  const Params p = read_params("device.virtual_stylus", fields(), values);
   if (ctx.rate_hz <= 0) throw ConfigError("device.virtual_stylus: control rate must be positive");
   if (!state) state = std::make_shared<InputState>();
   // The first device of this state: no device reads the log yet, so it can be sized here.
   if (state->log.changes.empty()) state->log.changes.resize(CommandLog::kCapacity);
-  const Params p = params_from(v);
   PadConfig cfg;
   for (int i = 0; i < 3; ++i) {
     cfg.start[i] = p.start[i];

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "teleop/core/param_fields.h"
+
 namespace teleop::measured_cosh {
 
 namespace {
@@ -12,43 +14,38 @@ const double kLn4 = std::log(4.0 + std::sqrt(15.0));
 constexpr double kMaxArgument = 50.0;
 }  // namespace
 
-BlockInfo block_info() {
-  BlockInfo info;
-  info.id = "measured_cosh";
-  info.kind = BlockKind::kFeedback;
-  info.version = "1.0.0";
-  info.description = "Measured contact force rendered through a hyperbolic-cosine mapping.";
-  info.params = {
-      vec3_param("max_expected_force", "N", Vec3::Constant(12.0), 1e-3, 1e4,
-                 "Maximum expected contact force per end-effector axis (rendered as 4 N)."),
-      scalar_param("device_force_limit", "N", 3.3, 0.0, 100.0,
-                   "Peak rendered force; the output magnitude is scaled down to it."),
-      string_param("offset", "rescale", {"rescale", "keep"},
+namespace {
+constexpr const char* kId = "measured_cosh";
+using Params = MeasuredCoshFeedback::Params;
+
+ParamFields<Params> fields() {
+  return {
+      field("max_expected_force", "N", &Params::max_expected_force, 1e-3, 1e4,
+            "Maximum expected contact force per end-effector axis (rendered as 4 N)."),
+      field("device_force_limit", "N", &Params::device_force_limit, 0.0, 100.0,
+            "Peak rendered force; the output magnitude is scaled down to it."),
+      choice_field("offset", &Params::keep_offset, {{"rescale", false}, {"keep", true}},
                    "cosh(0) = 1 handling: rescale to 0 at zero force, or keep above the deadband."),
-      scalar_param("deadband", "N", 0.5, 0.0, 1e3,
-                   "With offset 'keep': forces below this magnitude render nothing."),
+      field("deadband", "N", &Params::deadband, 0.0, 1e3,
+            "With offset 'keep': forces below this magnitude render nothing."),
   };
-  return info;
+}
+}  // namespace
+
+BlockInfo block_info() {
+  return {.id = kId,
+          .kind = BlockKind::kFeedback,
+          .version = "1.0.0",
+          .description = "Measured contact force rendered through a hyperbolic-cosine mapping.",
+          .params = param_table(fields())};
 }
 
 std::unique_ptr<Feedback> make_feedback(const ParamValues& values, const BlockContext&) {
-  const ParamValues v = resolve_params("measured_cosh", block_info().params, values);
-  MeasuredCoshFeedback::Params p;
-  p.max_expected_force = v.vec3("max_expected_force");
-  p.device_force_limit = v.scalar("device_force_limit");
-  p.keep_offset = v.text("offset") == "keep";
-  p.deadband = v.scalar("deadband");
-  return std::make_unique<MeasuredCoshFeedback>(p);
+  return std::make_unique<MeasuredCoshFeedback>(read_params(kId, fields(), values));
 }
 
 MeasuredCoshFeedback::MeasuredCoshFeedback(const Params& p) : params_(p) {
-  if (!(p.max_expected_force.minCoeff() > 0.0) || !all_finite(p.max_expected_force)) {
-    throw ConfigError("measured_cosh: parameter 'max_expected_force' must be positive");
-  }
-  if (!(p.device_force_limit >= 0.0)) {
-    throw ConfigError("measured_cosh: parameter 'device_force_limit' must be >= 0");
-  }
-  if (!(p.deadband >= 0.0)) throw ConfigError("measured_cosh: parameter 'deadband' must be >= 0");
+  check_params(kId, fields(), p);
 }
 
 double MeasuredCoshFeedback::map_axis(double f, double k) const noexcept {

@@ -3,12 +3,10 @@
 namespace teleop::no_feedback {
 
 BlockInfo block_info() {
-  BlockInfo info;
-  info.id = "none";
-  info.kind = BlockKind::kFeedback;
-  info.version = "1.0.0";
-  info.description = "No force feedback: the stylus is left free.";
-  return info;
+  return {.id = "none",
+          .kind = BlockKind::kFeedback,
+          .version = "1.0.0",
+          .description = "No force feedback: the stylus is left free."};
 }
 
 std::unique_ptr<Feedback> make_feedback(const ParamValues& values, const BlockContext&) {

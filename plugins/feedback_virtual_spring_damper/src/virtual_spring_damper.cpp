@@ -1,43 +1,39 @@
 #include "teleop/virtual_spring_damper/virtual_spring_damper.h"
 
+#include "teleop/core/param_fields.h"
+
 namespace teleop::virtual_spring_damper {
 
-BlockInfo block_info() {
-  BlockInfo info;
-  info.id = "virtual_spring_damper";
-  info.kind = BlockKind::kFeedback;
-  info.version = "1.0.0";
-  info.description = "Virtualized feedback: spring-damper on the admittance motion error.";
-  info.params = {
-      vec3_param("stiffness", "N/m", Vec3::Constant(120.0), 0.0, 1e5,
-                 "Haptic stiffness K_h per device axis, acting on p_h - p_c."),
-      vec3_param("damping", "N s/m", Vec3::Constant(1.0), 0.0, 1e3,
-                 "Haptic damping D_h per device axis, acting on the admittance error rate."),
-      scalar_param("device_force_limit", "N", 3.3, 0.0, 100.0,
-                   "Peak rendered force; the output magnitude is scaled down to it."),
+namespace {
+constexpr const char* kId = "virtual_spring_damper";
+using Params = VirtualSpringDamperFeedback::Params;
+
+ParamFields<Params> fields() {
+  return {
+      field("stiffness", "N/m", &Params::stiffness, 0.0, 1e5,
+            "Haptic stiffness K_h per device axis, acting on p_h - p_c."),
+      field("damping", "N s/m", &Params::damping, 0.0, 1e3,
+            "Haptic damping D_h per device axis, acting on the admittance error rate."),
+      field("device_force_limit", "N", &Params::device_force_limit, 0.0, 100.0,
+            "Peak rendered force; the output magnitude is scaled down to it."),
   };
-  return info;
+}
+}  // namespace
+
+BlockInfo block_info() {
+  return {.id = kId,
+          .kind = BlockKind::kFeedback,
+          .version = "1.0.0",
+          .description = "Virtualized feedback: spring-damper on the admittance motion error.",
+          .params = param_table(fields())};
 }
 
 std::unique_ptr<Feedback> make_feedback(const ParamValues& values, const BlockContext&) {
-  const ParamValues v = resolve_params("virtual_spring_damper", block_info().params, values);
-  VirtualSpringDamperFeedback::Params p;
-  p.stiffness = v.vec3("stiffness");
-  p.damping = v.vec3("damping");
-  p.device_force_limit = v.scalar("device_force_limit");
-  return std::make_unique<VirtualSpringDamperFeedback>(p);
+  return std::make_unique<VirtualSpringDamperFeedback>(read_params(kId, fields(), values));
 }
 
 VirtualSpringDamperFeedback::VirtualSpringDamperFeedback(const Params& p) : params_(p) {
-  if (!(p.stiffness.minCoeff() >= 0.0) || !all_finite(p.stiffness)) {
-    throw ConfigError("virtual_spring_damper: parameter 'stiffness' must be >= 0");
-  }
-  if (!(p.damping.minCoeff() >= 0.0) || !all_finite(p.damping)) {
-    throw ConfigError("virtual_spring_damper: parameter 'damping' must be >= 0");
-  }
-  if (!(p.device_force_limit >= 0.0)) {
-    throw ConfigError("virtual_spring_damper: parameter 'device_force_limit' must be >= 0");
-  }
+  check_params(kId, fields(), p);
 }
 
 void VirtualSpringDamperFeedback::step(const FeedbackInputs& in, FeedbackOutputs& out) noexcept {

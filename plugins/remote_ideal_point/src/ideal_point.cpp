@@ -3,22 +3,49 @@
 #include <cmath>
 #include <random>
 
+#include "teleop/core/param_fields.h"
+
 namespace teleop::ideal_point {
 
 namespace {
 
+/// The block's parameters (the initialisers are the defaults of the table).
 struct Params {
-  Vec3 initial_position;
-  Quat initial_orientation;
-  Vec3 wall_point, wall_normal;
+  Vec3 initial_position = Vec3(0, 0, 0.02);
+  Vec3 initial_rpy = Vec3(M_PI, 0, 0);
+  Quat initial_orientation = Quat::Identity();  ///< from initial_rpy
+  Vec3 wall_point = Vec3::Zero();
+  Vec3 wall_normal = Vec3(0, 0, 1);
   double k = 2e4, c = 0.0, mu = 0.0, v_eps = 0.01;
   double noise_std = 0.0;
   Vec3 bias = Vec3::Zero();
   double tool_mass = 0.0;
   Vec3 tool_com = Vec3::Zero();
   Vec3 gravity = Vec3(0, 0, -9.81);
-  double dt = 1e-3;
+  double dt = 1e-3;  ///< from the control rate
 };
+
+ParamFields<Params> fields() {
+  using P = Params;
+  return {
+      field("initial_position", "m", &P::initial_position, -10, 10,
+            "tool tip position at start, robot base frame"),
+      field("initial_rpy", "rad", &P::initial_rpy, -7, 7,
+            "tool orientation at start as roll-pitch-yaw (default: tool z axis pointing down)"),
+      field("wall.point", "m", &P::wall_point, -10, 10, "a point on the wall surface"),
+      field("wall.normal", "", &P::wall_normal, -1, 1, "outward wall normal (normalised)"),
+      field("wall.stiffness", "N/m", &P::k, 0.0, 1e9, "wall stiffness Ke"),
+      field("wall.damping", "N s/m", &P::c, 0.0, 1e6, "wall damping"),
+      field("wall.friction", "", &P::mu, 0.0, 5.0, "Coulomb friction coefficient"),
+      field("wall.friction_velocity", "m/s", &P::v_eps, 1e-6, 1.0,
+            "velocity scale of the friction regularisation (tanh)"),
+      field("sensor.noise_std", "N", &P::noise_std, 0.0, 100.0, "white noise on each force axis"),
+      field("sensor.bias", "N", &P::bias, -1e3, 1e3, "constant force bias, sensor frame"),
+      field("tool.mass", "kg", &P::tool_mass, 0.0, 50.0, "tool mass seen by the wrist sensor"),
+      field("tool.com", "m", &P::tool_com, -1, 1, "tool centre of mass, sensor frame"),
+      field("gravity", "m/s^2", &P::gravity, -100, 100, "gravity, robot base frame"),
+  };
+}
 
 class IdealPoint final : public Remote {
  public:
@@ -109,58 +136,26 @@ class IdealPoint final : public Remote {
 }  // namespace
 
 BlockInfo block_info() {
-  BlockInfo info;
-  info.id = "ideal_point";
-  info.kind = BlockKind::kRemote;
-  info.version = "1.0.0";
-  info.capabilities = {{std::string(capability::kSimulated), "true"},
-                       {std::string(capability::kSurfacePoint), "wall.point"},
-                       {std::string(capability::kSurfaceNormal), "wall.normal"}};
-  info.description =
-      "Kinematic point robot that reaches the commanded pose exactly, against a planar "
-      "spring-damper wall with regularised Coulomb friction (the analytic plant)";
-  info.params = {
-      vec3_param("initial_position", "m", Vec3(0, 0, 0.02), -10, 10,
-                 "tool tip position at start, robot base frame"),
-      vec3_param(
-          "initial_rpy", "rad", Vec3(M_PI, 0, 0), -7, 7,
-          "tool orientation at start as roll-pitch-yaw (default: tool z axis pointing down)"),
-      vec3_param("wall.point", "m", Vec3::Zero(), -10, 10, "a point on the wall surface"),
-      vec3_param("wall.normal", "", Vec3(0, 0, 1), -1, 1, "outward wall normal (normalised)"),
-      scalar_param("wall.stiffness", "N/m", 2.0e4, 0.0, 1e9, "wall stiffness Ke"),
-      scalar_param("wall.damping", "N s/m", 0.0, 0.0, 1e6, "wall damping"),
-      scalar_param("wall.friction", "", 0.0, 0.0, 5.0, "Coulomb friction coefficient"),
-      scalar_param("wall.friction_velocity", "m/s", 0.01, 1e-6, 1.0,
-                   "velocity scale of the friction regularisation (tanh)"),
-      scalar_param("sensor.noise_std", "N", 0.0, 0.0, 100.0, "white noise on each force axis"),
-      vec3_param("sensor.bias", "N", Vec3::Zero(), -1e3, 1e3, "constant force bias, sensor frame"),
-      scalar_param("tool.mass", "kg", 0.0, 0.0, 50.0, "tool mass seen by the wrist sensor"),
-      vec3_param("tool.com", "m", Vec3::Zero(), -1, 1, "tool centre of mass, sensor frame"),
-      vec3_param("gravity", "m/s^2", Vec3(0, 0, -9.81), -100, 100, "gravity, robot base frame"),
-  };
-  return info;
+  return {.id = "ideal_point",
+          .kind = BlockKind::kRemote,
+          .version = "1.0.0",
+          .description =
+              "Kinematic point robot that reaches the commanded pose exactly, against a planar "
+              "spring-damper wall with regularised Coulomb friction (the analytic plant)",
+          .params = param_table(fields()),
+          .capabilities = {{std::string(capability::kSimulated), "true"},
+                           {std::string(capability::kSurfacePoint), "wall.point"},
+                           {std::string(capability::kSurfaceNormal), "wall.normal"}}};
 }
 
 std::unique_ptr<Remote> make_remote(const ParamValues& v, const BlockContext& ctx) {
-  Params p;
-  p.initial_position = v.vec3("initial_position");
-  const Vec3 rpy = v.vec3("initial_rpy");
+  Params p = read_params("remote.ideal_point", fields(), v);
+  const Vec3& rpy = p.initial_rpy;
   p.initial_orientation = Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) *
                           Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
                           Eigen::AngleAxisd(rpy.x(), Vec3::UnitX());
-  p.wall_point = v.vec3("wall.point");
-  p.wall_normal = v.vec3("wall.normal");
   if (p.wall_normal.norm() < 1e-9) throw ConfigError("remote.wall.normal: must not be zero");
   p.wall_normal.normalize();
-  p.k = v.scalar("wall.stiffness");
-  p.c = v.scalar("wall.damping");
-  p.mu = v.scalar("wall.friction");
-  p.v_eps = v.scalar("wall.friction_velocity");
-  p.noise_std = v.scalar("sensor.noise_std");
-  p.bias = v.vec3("sensor.bias");
-  p.tool_mass = v.scalar("tool.mass");
-  p.tool_com = v.vec3("tool.com");
-  p.gravity = v.vec3("gravity");
   p.dt = 1.0 / ctx.rate_hz;
   return std::make_unique<IdealPoint>(p, ctx.seed);
 }

@@ -12,6 +12,7 @@
 
 #include "teleop/admittance/admittance_filter.h"
 #include "teleop/admittance/gravity_compensation.h"
+#include "teleop/admittance/held_inputs.h"
 #include "teleop/admittance/reference_saturation.h"
 #include "teleop/core/blocks.h"
 #include "teleop/core/plugin_info.h"
@@ -48,10 +49,7 @@ class AdmittanceController final : public teleop::Controller {
   ReferenceSaturation saturation_;
   // State (preallocated, fixed size).
   Vec3 p_c_ = Vec3::Zero();
-  Vec3 last_p_h_ = Vec3::Zero();
-  Quat last_q_h_ = Quat::Identity();
-  Mat3 last_R_ = Mat3::Identity();
-  Vec3 last_force_ = Vec3::Zero();
+  HeldInputs held_;
 };
 
 }  // namespace teleop::admittance

@@ -11,7 +11,7 @@
 #include <utility>
 #include <vector>
 
-#include "teleop/core/param.h"
+#include "teleop/core/param_fields.h"
 #include "teleop/core/types.h"
 
 namespace teleop::op {
@@ -56,11 +56,12 @@ struct Population {
   std::vector<Vec3> ranges;
 };
 
-/// The `population.<trait>` parameter specs (vec3) generated from trait_table().
-ParamTable population_param_table();
+/// The `population.<trait>` parameters (vec3) generated from trait_table(), bound to
+/// Population::ranges.
+ParamFields<Population> population_fields();
 
-/// Reads the ranges; throws ConfigError naming the key unless low <= likely <= high.
-Population parse_population(const ParamValues& values);
+/// Throws ConfigError naming the key unless low <= likely <= high for every trait.
+void check_population(const Population& p);
 
 /// Draws one operator: each trait from the triangular distribution of its three-point estimate,
 /// on its own stream (SplitMix64 of the seed and the trait's name), so adding a trait changes

@@ -8,7 +8,7 @@
 /// user, right-handed), as libspnav's own spnav_posrot_moveobj() does: (x, y, -z), (rx, ry, -rz).
 #include <array>
 
-#include "teleop/core/param.h"
+#include "teleop/core/param_fields.h"
 #include "teleop/core/types.h"
 
 namespace teleop::spacemouse {
@@ -24,10 +24,9 @@ struct RateParams {
   bool toggle = true;                    ///< true: press toggles; false: engaged while held
 };
 
-/// The parameter table (names, units, ranges, defaults) of the rate controller.
-ParamTable rate_param_table();
-/// Reads `values` already checked against rate_param_table() (see resolve_params()).
-RateParams rate_params_from(const ParamValues& values);
+/// The parameters of the rate controller (names, units, ranges, descriptions) bound to RateParams,
+/// whose initialisers are the defaults.
+ParamFields<RateParams> rate_fields();
 
 /// Rate integrator. All methods are noexcept and allocation-free.
 class RateInput {

@@ -26,10 +26,9 @@ struct Params {
   double normal_step = 0.002;               ///< pad: metres per wheel notch / key press
 };
 
-/// The parameter table (one source for validation, docs and the GUI editors).
+/// The parameter table (one source for validation, docs and the GUI editors), bound to Params,
+/// whose initialisers are the defaults.
 ParamTable param_table();
-/// Reads values already checked against param_table().
-Params params_from(const ParamValues& values);
 /// Identity ("virtual_stylus", device) and the parameter table.
 BlockInfo block_info();
 
