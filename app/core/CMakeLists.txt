@@ -3,6 +3,7 @@
 # A shared library (libteleop-core.so): the console, its plugins and the engine share one copy.
 add_library(teleop_core SHARED
   src/param.cpp
+  src/param_fields.cpp
   src/names.cpp
   src/clock.cpp
   src/mapping.cpp
