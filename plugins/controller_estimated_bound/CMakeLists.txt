@@ -4,6 +4,7 @@
 # module is a thin QObject forwarding to make_controller().
 add_library(teleop_estimated_bound STATIC
   src/surface_estimator.cpp
+  src/tracking_model.cpp
   src/predictive_bound.cpp
   src/controller.cpp
 )

@@ -40,12 +40,19 @@ controller:
   # and 3x stiffer), memory of 500 contact samples (0.5 s).
   estimator: { stiffness_prior: 2.0e4, stiffness_prior_std: 2.0e4, stiffness_min: 2.0e3,
                stiffness_max: 2.0e5, forgetting: 0.998, noise_std: 0.5, contact_force: 1.0 }
-  # The bound: C's f_th; the prediction keeps 2 N below it (it models ideal tracking, the arm
-  # lags p_c); the damping along the tool axis rises to 300 N s/m near and in contact (variable
-  # admittance, passive: only the damping varies).
+  # The bound: C's f_th; the prediction keeps 2 N below it; in contact it starts from the
+  # measured force (low-passed over 20 ms) where that is above the estimate's and above 5 N
+  # (the F/T's inertial part reaches 5.3 N, 99.9th percentile, operators 101-120); the damping
+  # along the tool axis rises to 300 N s/m near and in contact (variable admittance, passive:
+  # only the damping varies).
   bound: { force: 12.0, margin: 2.0, approach_speed: 0.02, approach_time: 0.05,
            unknown_speed: 0.05, retract_speed: 0.02, contact_damping: 300,
-           damping_distance: 0.002, servo_bandwidth: 0 }
+           damping_distance: 0.002, anchor_time: 0.02, anchor_force: 5.0 }
+  # The arm's tracking of p_c along the tool axis: the Simbody arm's joint servo (30 Hz,
+  # critically damped, velocity feed-forward) and its compliance under the contact force,
+  # 9.5e-6 m/N (1.05e5 N/m), calibrated from p_ee vs p_c on operators 101-120, not 1-20
+  # (docs/experiment.md, "Scenario D").
+  tracking: { bandwidth: 30, damping_ratio: 1.0, compliance: 9.5e-6 }
 
 feedback:
   plugin: bounded_wall

@@ -4,6 +4,7 @@
 # their Qt plugin modules.
 add_executable(test_unit_bound
   surface_estimator_test.cpp
+  tracking_model_test.cpp
   predictive_bound_test.cpp
   estimated_bound_controller_test.cpp
   bounded_wall_test.cpp

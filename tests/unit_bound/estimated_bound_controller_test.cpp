@@ -36,7 +36,8 @@ ParamValues d_values() {
   v.set_vec3("mass", Vec3::Constant(2.0));
   v.set_vec3("damping", Vec3(400.0, 400.0, 99.0));
   v.set_vec3("stiffness", Vec3(20000.0, 20000.0, 2500.0));
-  v.set_scalar("bound.servo_bandwidth", 0.0);
+  v.set_scalar("tracking.bandwidth", 0.0);
+  v.set_scalar("tracking.compliance", 0.0);
   return v;
 }
 
@@ -133,7 +134,8 @@ TEST(EstimatedBoundController, UnknownAndBadKeysAreRejected) {
 TEST(EstimatedBoundController, StepDoesNotAllocate) {
   Plane plane;
   ParamValues v = d_values();
-  v.set_scalar("bound.servo_bandwidth", 30.0);
+  v.set_scalar("tracking.bandwidth", 30.0);
+  v.set_scalar("tracking.compliance", 9.5e-6);
   auto ctrl = make_controller(v, BlockContext{});
   const Quat q = tool_down();
   ControllerInputs in;

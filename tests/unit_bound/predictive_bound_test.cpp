@@ -13,37 +13,53 @@ namespace {
 
 PredictiveBound::Params ideal_servo() {
   PredictiveBound::Params p;
-  p.servo_bandwidth_hz = 0.0;
+  p.tracking.bandwidth_hz = 0.0;
   return p;
 }
 
 PredictiveBound::Surface known(double k, double s0) { return {true, k, s0, 0.0, 1.0}; }
 
-// The plant of the prediction: admittance + servo + surface, one tick (semi-implicit Euler).
+// The plant of the prediction: admittance + tracking + surface, one tick (semi-implicit Euler).
 struct Plant {
   const PredictiveBound& gov;
   double k, s0;
   PredictiveBound::State st{};
-  double force() const { return k * std::max(0.0, st.x - s0); }
+  double force() const { return k * std::max(0.0, st.tip.x - s0); }
   void step(double s_d) {
     const auto& p = gov.params();
-    st.e_rate += p.dt * (force() - p.damping * st.e_rate - p.stiffness * st.e) / p.mass;
+    const double f = force();
+    st.e_rate += p.dt * (f - p.damping * st.e_rate - p.stiffness * st.e) / p.mass;
     st.e += p.dt * st.e_rate;
-    gov.advance_servo(s_d - st.e, st);
-    st.force = force();  // what the sensor reads for the next tick
+    gov.tracking().advance(s_d - st.e, f, st.tip);
+    st.force = st.anchor_force = force();  // what the sensor reads for the next tick
   }
 };
 
+PredictiveBound::State at(double e, double x, double f) {
+  PredictiveBound::State st;
+  st.e = e;
+  st.tip = TrackingModel::at_rest(x);
+  st.force = st.anchor_force = f;
+  return st;
+}
+
 TEST(PredictiveBound, AtEquilibriumThePredictionIsTheForce) {
   for (double bw : {0.0, 30.0}) {
-    PredictiveBound::Params p;
-    p.servo_bandwidth_hz = bw;
-    const PredictiveBound gov(p);
-    const double k = 2e4, kp = p.stiffness, f = 10.0;
-    const double e = f / kp;
-    const double x = f / k;  // s0 = 0
-    const PredictiveBound::State st{e, 0.0, x, 0.0, f};
-    EXPECT_NEAR(gov.predict_peak(x + e, st, k, 0.0, 1e9), f, 1e-6 * f) << "servo " << bw;
+    for (double c : {0.0, 1e-5}) {
+      if (bw == 0.0 && c > 0.0) continue;  // an ideal servo has no compliance
+      PredictiveBound::Params p;
+      p.tracking.bandwidth_hz = bw;
+      p.tracking.compliance = c;
+      const PredictiveBound gov(p);
+      const double k = 2e4, kp = p.stiffness, f = 10.0;
+      const double e = f / kp;
+      const double x = f / k;        // s0 = 0
+      const double s_c = x + c * f;  // the tip is c f behind the command
+      PredictiveBound::State st = at(e, x, f);
+      st.tip.s_c = s_c;
+      EXPECT_NEAR(gov.predict_peak(s_c + e, st, k, 0.0, 1e9), f, 1e-6 * f)
+          << "servo " << bw << " compliance " << c;
+    }
   }
 }
 
@@ -61,7 +77,7 @@ TEST(PredictiveBound, PredictsTheAnalyticOvershootOfTheContactMode) {
   const double d = 4.0 / k;  // starts 4 N below f*
   const double zeta = p.damping / (2.0 * std::sqrt(p.mass * (p.stiffness + k)));
   const double expected = f_star + k * d * std::exp(-zeta * M_PI / std::sqrt(1 - zeta * zeta));
-  const PredictiveBound::State st{e_star + d, 0.0, s_d - e_star - d, 0.0};
+  const PredictiveBound::State st = at(e_star + d, s_d - e_star - d, 0.0);
   EXPECT_NEAR(gov.predict_peak(s_d, st, k, 0.0, 1e9), expected, 0.03 * expected);
 }
 
@@ -69,11 +85,12 @@ TEST(PredictiveBound, PredictsTheAnalyticOvershootOfTheContactMode) {
 // 40 mm beyond; returns the plant's peak force, governed or not.
 double approach_peak(bool governed, double servo_hz, double k, double speed, double* end_force) {
   PredictiveBound::Params p;
-  p.servo_bandwidth_hz = servo_hz;
+  p.tracking.bandwidth_hz = servo_hz;
+  p.tracking.compliance = servo_hz > 0.0 ? 9.5e-6 : 0.0;
   PredictiveBound gov(p);
   const double s0 = 0.0;
   Plant plant{gov, k, s0};
-  plant.st.x = -5e-3;
+  plant.st.tip = TrackingModel::at_rest(-5e-3);
   gov.reset(-5e-3);
   double peak = 0.0;
   for (int i = 0; i < 3000; ++i) {
@@ -92,8 +109,7 @@ double approach_peak(bool governed, double servo_hz, double k, double speed, dou
 }
 
 TEST(PredictiveBound, TheFirstImpactNeverOvershootsTheBound) {
-  for (double servo : {0.0}) {  // ideal tracking: the 30 Hz servo model ignores the contact
-                                // force on the arm and can oscillate on its own (header)
+  for (double servo : {0.0, 30.0}) {  // ideal tracking; the Simbody arm's servo and compliance
     for (double k : {2e4 / 3.0, 2e4, 6e4}) {
       for (double speed : {0.02, 0.06, 0.2}) {
         double end = 0.0;
@@ -120,23 +136,25 @@ TEST(PredictiveBound, BeforeAnyContactTheApproachSpeedIsCapped) {
 TEST(PredictiveBound, NearTheEstimatedSurfaceTheReferenceSlowsDown) {
   PredictiveBound::Params p;
   PredictiveBound gov(p);
-  PredictiveBound::State st{};
-  st.x = -0.010;  // 10 mm in front of the surface
-  gov.reset(st.x);
+  const PredictiveBound::State st = at(0.0, -0.010, 0.0);  // 10 mm in front of the surface
+  gov.reset(st.tip.x);
   PredictiveBound::Outputs out;
   gov.step(0.0, known(2e4, 0.0), st, out);
-  EXPECT_NEAR(out.s_d - st.x, (p.approach_speed + 0.010 / p.approach_time) * p.dt, 1e-9);
+  EXPECT_NEAR(out.s_d - st.tip.x, (p.approach_speed + 0.010 / p.approach_time) * p.dt, 1e-9);
 }
 
 TEST(PredictiveBound, AnUnconfidentWrongEstimateDoesNotBreakTheBound) {
   // The estimate puts the surface 2 mm deeper than it is, with a low confidence. Out of contact
   // the reference then arrives faster than it should; in contact the fallback anchors the
   // prediction on the measured force with the stiffest plausible surface.
-  PredictiveBound::Params p;
-  for (double confidence : {0.1}) {
+  for (double servo : {0.0, 30.0}) {
+    PredictiveBound::Params p;
+    p.tracking.bandwidth_hz = servo;  // ideal, and the Simbody arm's servo and compliance
+    p.tracking.compliance = servo > 0.0 ? 9.5e-6 : 0.0;
+    const double confidence = 0.1;
     PredictiveBound gov(p);
     Plant plant{gov, 2e4, 0.0};
-    plant.st.x = -5e-3;
+    plant.st.tip = TrackingModel::at_rest(-5e-3);
     gov.reset(-5e-3);
     double peak = 0.0;
     for (int i = 0; i < 3000; ++i) {
@@ -147,14 +165,14 @@ TEST(PredictiveBound, AnUnconfidentWrongEstimateDoesNotBreakTheBound) {
       plant.step(out.s_d);
       peak = std::max(peak, plant.force());
     }
-    EXPECT_LE(peak, 12.0) << "confidence " << confidence;
-    EXPECT_GT(plant.force(), 6.0) << "conservative, but still pressing";
+    EXPECT_LE(peak, 12.0) << "servo " << servo;
+    EXPECT_GT(plant.force(), 6.0) << "conservative, but still pressing; servo " << servo;
   }
 }
 
 TEST(PredictiveBound, BacksOffWhenTheSurfaceTurnsOutCloser) {
   PredictiveBound::Params p;
-  p.servo_bandwidth_hz = 0.0;
+  p.tracking.bandwidth_hz = 0.0;
   PredictiveBound gov(p);
   Plant plant{gov, 2e4, 0.0};
   gov.reset(0.0);
@@ -184,7 +202,10 @@ TEST(PredictiveBound, BrokenParametersNameTheKey) {
       },
       ConfigError);
   p = {};
-  p.servo_bandwidth_hz = 500.0;
+  p.tracking.bandwidth_hz = 500.0;
+  EXPECT_THROW(PredictiveBound gov(p), ConfigError);
+  p = {};
+  p.anchor_time = 0.0;
   EXPECT_THROW(PredictiveBound gov(p), ConfigError);
 }
 

@@ -22,6 +22,7 @@ PredictiveBound::Params bound_params(const ParamValues& v, double dt) {
   p.stiffness = v.vec3("stiffness").z();
   p.fallback_stiffness = v.scalar("estimator.stiffness_max");
   p.dt = dt;
+  p.tracking.dt = dt;
   return p;
 }
 }  // namespace
@@ -35,7 +36,8 @@ BlockInfo block_info() {
       "Admittance control with an online surface estimate and a predictive force bound "
       "(scenario D).";
   for (auto table : {AdmittanceFilter::param_table(), ToolGravityCompensation::param_table(),
-                     SurfaceEstimator::param_table(), PredictiveBound::param_table()}) {
+                     SurfaceEstimator::param_table(), PredictiveBound::param_table(),
+                     TrackingModel::param_table()}) {
     info.params.insert(info.params.end(), table.begin(), table.end());
   }
   return info;
@@ -72,9 +74,9 @@ void EstimatedBoundController::reset(const Pose& current) noexcept {
   last_force_.setZero();
   const Vec3 axis = last_R_.col(2);
   axis_ = {};
-  axis_.x = axis.dot(current.p);
-  bound_.reset(axis_.x);
-  last_s_d_ = axis_.x;
+  axis_.tip = TrackingModel::at_rest(axis.dot(current.p));
+  bound_.reset(axis_.tip.x);
+  last_s_d_ = axis_.tip.x;
   holding_ = false;
   diag_ = {};
 }
@@ -100,17 +102,22 @@ void EstimatedBoundController::step(const ControllerInputs& in, ControllerOutput
   // A contact must last kContactTicks before it teaches the estimator: an engagement jerk or an
   // inertial spike of the arm is no surface.
   contact_ticks_ = pressing > estimator_.params().contact_force ? contact_ticks_ + 1 : 0;
-  if (contact_ticks_ >= kContactTicks) estimator_.update({axis_.x, u, w, pressing});
+  // The estimator learns the surface at the modelled tip, not at the command the tip lags.
+  const double x = axis_.tip.x;
+  if (contact_ticks_ >= kContactTicks) estimator_.update({x, u, w, pressing});
   if (pressing < 0.5 * estimator_.params().contact_force) {  // free space where it predicts contact
     const SurfaceEstimator::Estimate free = estimator_.at(u, w);
-    if (free.has_surface && axis_.x > free.rest + kContradiction)
-      estimator_.contradict(axis_.x, u, w);
+    if (free.has_surface && x > free.rest + kContradiction) estimator_.contradict(x, u, w);
   }
   // The governor's measured force: fast attack, slow release (10 ms), so its anchor ignores
   // sensor noise but never lags a rising force.
   constexpr double kForceRelease = 0.01;
   const double alpha = std::min(1.0, bound_.params().dt / kForceRelease);
   axis_.force = pressing > axis_.force ? pressing : axis_.force + alpha * (pressing - axis_.force);
+  // The anchor and the tip's deflection use the force low-passed over anchor_time: the arm's
+  // inertial and stick-slip spikes last a few ms.
+  const double beta = std::min(1.0, bound_.params().dt / bound_.params().anchor_time);
+  axis_.anchor_force += beta * (std::max(0.0, pressing) - axis_.anchor_force);
   const SurfaceEstimator::Estimate est = estimator_.at(u, w);
 
   // While the first contact is being confirmed (kContactTicks), the reference does not advance.
@@ -126,7 +133,7 @@ void EstimatedBoundController::step(const ControllerInputs& in, ControllerOutput
   filter_.step({-force_ee}, adm);  // exerted force = - measured reaction
   // Tool axis: the same model with the damping scheduled on the distance to the surface.
   const bool near = est.has_surface && (axis_.force > PredictiveBound::kContactForce ||
-                                        est.rest - axis_.x < damping_distance_);
+                                        est.rest - axis_.tip.x < damping_distance_);
   const teleop::admittance::AxisTransition& t = near ? z_contact_ : z_free_;
   const double u_z = -force_ee.z() - filter_.params().desired_force.z();
   const double e_z = t.ad[0][0] * z_e_ + t.ad[0][1] * z_rate_ + t.bd[0] * u_z;
@@ -137,7 +144,7 @@ void EstimatedBoundController::step(const ControllerInputs& in, ControllerOutput
   p_c_ = p_d - R * adm.error;
   axis_.e = adm.error.z();
   axis_.e_rate = adm.error_rate.z();
-  bound_.advance_servo(a.dot(p_c_), axis_);
+  bound_.advance_tracking(a.dot(p_c_), axis_);
 
   // The bound holds the reference from the tick the force limit acts until the operator is
   // back on the free side of it (as the paper's saturation latches).

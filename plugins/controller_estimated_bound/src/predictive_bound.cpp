@@ -7,7 +7,6 @@
 namespace teleop::estimated_bound {
 
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr int kBisections = 10;
 
 void require(bool ok, const char* key, const char* what) {
@@ -41,8 +40,12 @@ ParamTable PredictiveBound::param_table() {
                    "admittance; zeta ~0.7 with M_d 2 kg, K_P 2500 N/m on a 2e4 N/m board)."),
       scalar_param("bound.damping_distance", "m", 2e-3, 0.0, 1.0,
                    "The contact damping applies within this distance of the estimated surface."),
-      scalar_param("bound.servo_bandwidth", "Hz", 0.0, 0.0, 1e3,
-                   "Bandwidth of the arm's position servo in the prediction (0: ideal)."),
+      scalar_param("bound.anchor_time", "s", 0.02, 1e-3, 1.0,
+                   "Time constant of the low-passed measured force the prediction starts from "
+                   "in contact when it is above the estimate's."),
+      scalar_param("bound.anchor_force", "N", 5.0, 0.0, 1e4,
+                   "The measured force anchors the prediction from this force on (below it the "
+                   "F/T's inertial and stick-slip part is as large as the contact force)."),
   };
 }
 
@@ -57,11 +60,13 @@ PredictiveBound::Params PredictiveBound::params_from(const ParamValues& v) {
   p.retract_speed = v.scalar("bound.retract_speed");
   p.fallback_margin = v.scalar("bound.fallback_margin");
   p.confidence = v.scalar("bound.confidence");
-  p.servo_bandwidth_hz = v.scalar("bound.servo_bandwidth");
+  p.anchor_time = v.scalar("bound.anchor_time");
+  p.anchor_force = v.scalar("bound.anchor_force");
+  p.tracking = TrackingModel::params_from(v);
   return p;
 }
 
-PredictiveBound::PredictiveBound(const Params& p) : params_(p) {
+PredictiveBound::PredictiveBound(const Params& p) : params_(p), tracking_(p.tracking) {
   require(p.dt > 0.0 && std::isfinite(p.dt), "rate_hz", "must give a positive period");
   require(p.force > 0.0, "bound.force", "must be positive");
   require(p.margin >= 0.0 && p.margin < p.force, "bound.margin", "must be in [0, bound.force)");
@@ -71,22 +76,16 @@ PredictiveBound::PredictiveBound(const Params& p) : params_(p) {
           "must be positive along the tool axis (the bound needs K_eq > 0)");
   require(p.damping >= 0.0, "damping", "must be >= 0");
   require(p.fallback_stiffness > 0.0, "estimator.stiffness_max", "must be positive");
-  const double ws = 2.0 * kPi * p.servo_bandwidth_hz;
-  require(ws * p.dt < 1.0, "bound.servo_bandwidth", "is too high for the control rate");
+  require(p.anchor_time > 0.0, "bound.anchor_time", "must be positive");
+  require(p.anchor_force >= 0.0, "bound.anchor_force", "must be >= 0");
+  require(p.tracking.dt == p.dt, "rate_hz", "must be the tracking model's period too");
   horizon_ticks_ = static_cast<int>(std::lround(p.horizon_s / p.dt));
 }
 
 void PredictiveBound::reset(double s_d) noexcept { s_d_prev_ = s_d; }
 
-void PredictiveBound::advance_servo(double s_c, State& st) const noexcept {
-  if (params_.servo_bandwidth_hz <= 0.0) {
-    st.x_rate = (s_c - st.x) / params_.dt;
-    st.x = s_c;
-    return;
-  }
-  const double ws = 2.0 * kPi * params_.servo_bandwidth_hz;
-  st.x_rate += params_.dt * (ws * ws * (s_c - st.x) - 2.0 * ws * st.x_rate);
-  st.x += params_.dt * st.x_rate;
+void PredictiveBound::advance_tracking(double s_c, State& st) const noexcept {
+  tracking_.advance(s_c, st.anchor_force, st.tip);
 }
 
 double PredictiveBound::predict_peak(double s_d, const State& start, double k, double s0,
@@ -95,13 +94,13 @@ double PredictiveBound::predict_peak(double s_d, const State& start, double k, d
   const Params& p = params_;
   double peak = 0.0;
   for (int i = 0; i <= horizon_ticks_; ++i) {
-    const double f = k * std::max(0.0, st.x - s0);
+    const double f = k * std::max(0.0, st.tip.x - s0);
     peak = std::max(peak, f);
     if (peak > stop_above) break;
-    // Admittance (semi-implicit Euler), then the servo towards s_c = s_d - e.
+    // Admittance (semi-implicit Euler), then the tip towards s_c = s_d - e under the force.
     st.e_rate += p.dt * (f - p.damping * st.e_rate - p.stiffness * st.e) / p.mass;
     st.e += p.dt * st.e_rate;
-    advance_servo(s_d - st.e, st);
+    tracking_.advance(s_d - st.e, f, st.tip);
   }
   return peak;
 }
@@ -114,13 +113,16 @@ void PredictiveBound::step(double s_h, const Surface& surface, const State& stat
   if (!std::isfinite(s_h)) s_h = s_d_prev_;
   const double k = out.fallback ? p.fallback_stiffness : surface.stiffness;
   const bool contact = state.force > kContactForce && std::isfinite(state.force);
-  const double anchored = state.x - state.force / k;  // the rest the measured force implies
+  const double x = state.tip.x;
   double s0 = surface.rest - (out.fallback ? p.fallback_margin : 2.0 * surface.rest_std);
-  if (contact && out.fallback) s0 = anchored;
+  if (contact && out.fallback) s0 = x - state.force / k;  // the rest the measured force implies
+  // The measured force, where it says the surface is closer than the estimate does.
+  // Below anchor_force the F/T's inertial and stick-slip part is as large as the contact force.
+  if (contact && !out.fallback && state.anchor_force > p.anchor_force)
+    s0 = std::min(s0, x - state.anchor_force / k);
   // Anticipation: the reference's speed into the surface shrinks with the distance to it.
-  const double speed = surface.known
-                           ? p.approach_speed + std::max(0.0, s0 - state.x) / p.approach_time
-                           : p.unknown_speed;
+  const double speed =
+      surface.known ? p.approach_speed + std::max(0.0, s0 - x) / p.approach_time : p.unknown_speed;
   const double cand = std::min(s_h, s_d_prev_ + speed * p.dt);
   if (!surface.known) {
     out.s_d = cand;

@@ -4,25 +4,27 @@
 ///
 /// Along the tool axis (s, positive into the surface) the robot side is modelled as the
 /// admittance M e'' + K_D e' + K_P e = f, the compliant position s_c = s_d - e, the arm's
-/// position servo (critically damped, bandwidth w_s) x'' = w_s^2 (s_c - x) - 2 w_s x', and the
-/// surface f = k max(0, x - s0). Each tick the governor picks the reference s_d closest to the
-/// operator's s_h such that, if s_d were then HELD, the predicted force would stay below
-/// f_lim = force - margin over the horizon (a forward simulation from the current state). Holding
-/// the previous s_d was safe last tick, so a safe choice always exists while the model holds
-/// (invariance); if a new estimate makes it unsafe, s_d backs off at most retract_speed.
+/// tracking of s_c (TrackingModel: its position servo and the compliance that holds the tip
+/// behind the command under the contact force), and the surface f = k max(0, x - s0). Each tick the
+/// governor picks the reference s_d closest to the operator's s_h such that, if s_d were then HELD,
+/// the predicted force would stay below f_lim = force - margin over the horizon (a forward
+/// simulation from the current state). Holding the previous s_d was safe last tick, so a safe
+/// choice always exists while the model holds (invariance); if a new estimate makes it unsafe, s_d
+/// backs off at most retract_speed.
 ///
 /// Anticipation: the reference approaches the estimated surface at most at
 /// approach_speed + d / approach_time (d: distance to the surface), and at unknown_speed while no
 /// surface has been seen. Conservative fallback: while the estimator's confidence is below
 /// `confidence`, the prediction assumes the stiffest plausible surface, anchored on the (low-
 /// passed) measured force in contact (s0 = x - f / k) and fallback_margin closer than estimated
-/// out of contact. A confident estimate is used as it is (rest - 2 sigma): anchoring every tick
-/// on the measured force, which carries the arm's inertial forces, made the loop ring.
-///
-/// The servo model ignores the contact force on the arm; with it the modelled contact loop can
-/// oscillate on stiff surfaces, so scenario D predicts with ideal tracking (bandwidth 0) and
-/// covers the arm's lag with the margin.
+/// out of contact. A confident estimate (rest - 2 sigma) is used in contact unless the measured
+/// force, low-passed over anchor_time (the arm's inertial and stick-slip spikes are a few ms),
+/// is above anchor_force and says the surface is closer: then the prediction starts from the
+/// measured force (s0 = x - f_lp / k), so it never predicts less force than is measured. Below
+/// anchor_force the F/T's non-contact part (5.3 N at the 99.9th percentile on the Simbody arm)
+/// is as large as the force, and anchoring there let light touches derail the estimate.
 #include "teleop/core/param.h"
+#include "teleop/estimated_bound/tracking_model.h"
 
 namespace teleop::estimated_bound {
 
@@ -40,7 +42,9 @@ class PredictiveBound {
     double retract_speed = 0.1;       ///< fastest back-off when the hold became unsafe (m/s)
     double fallback_margin = 1e-3;    ///< surface moved closer while not confident (m)
     double confidence = 0.5;          ///< estimator confidence needed to use the estimate
-    double servo_bandwidth_hz = 0;    ///< arm position-servo model (0: ideal tracking)
+    double anchor_time = 0.02;        ///< time constant of the measured force anchor (s)
+    double anchor_force = 5.0;        ///< the anchor acts from this measured force on (N)
+    TrackingModel::Params tracking;   ///< the arm's tracking (tracking.*)
     double fallback_stiffness = 2e5;  ///< k assumed while not confident (estimator.stiffness_max)
     double mass = 2.0;                ///< admittance M_d along the axis (kg)
     double damping = 99.0;            ///< K_D (N s/m)
@@ -57,11 +61,11 @@ class PredictiveBound {
   };
   /// The robot-side state along the axis after the last tick.
   struct State {
-    double e = 0.0;       ///< admittance error (m)
-    double e_rate = 0.0;  ///< (m/s)
-    double x = 0.0;       ///< modelled tip position (m)
-    double x_rate = 0.0;  ///< (m/s)
-    double force = 0.0;   ///< measured force pressing into the surface, low-passed (N)
+    double e = 0.0;             ///< admittance error (m)
+    double e_rate = 0.0;        ///< (m/s)
+    TrackingModel::State tip;   ///< modelled tool tip (m, m/s)
+    double force = 0.0;         ///< measured pressing force, fast attack / slow release (N)
+    double anchor_force = 0.0;  ///< measured pressing force, low-passed over anchor_time (N)
   };
   /// Result of one tick.
   struct Outputs {
@@ -76,7 +80,8 @@ class PredictiveBound {
 
   /// Parameters owned by this block: bound.* (the admittance values come from the filter).
   static ParamTable param_table();
-  /// Reads bound.* from range-checked `values`; mass/damping/stiffness/dt are set by the caller.
+  /// Reads bound.* and tracking.* from range-checked `values`; mass/damping/stiffness/dt (and
+  /// tracking.dt) are set by the caller.
   static Params params_from(const ParamValues& values);
 
   /// Validates `p` (throws ConfigError naming the key).
@@ -92,14 +97,18 @@ class PredictiveBound {
   double predict_peak(double s_d, const State& state, double k, double s0,
                       double stop_above) const noexcept;
 
-  /// Advances the arm-servo model by one tick towards the compliant position s_c.
-  void advance_servo(double s_c, State& state) const noexcept;
+  /// Advances the modelled tip by one tick towards the compliant position s_c under the
+  /// measured (anchor) force.
+  void advance_tracking(double s_c, State& state) const noexcept;
+  /// The tracking model in use.
+  const TrackingModel& tracking() const noexcept { return tracking_; }
 
   /// The parameters in use.
   const Params& params() const noexcept { return params_; }
 
  private:
   Params params_;
+  TrackingModel tracking_;
   int horizon_ticks_ = 250;
   double s_d_prev_ = 0.0;
 };
