@@ -17,6 +17,6 @@ add_test(NAME experiment.robustness_D
           -DOUT=${CMAKE_CURRENT_BINARY_DIR}/robustness-D
           -DCLAIMS=${CMAKE_CURRENT_SOURCE_DIR}/robustness-D.yaml
           -P ${CMAKE_CURRENT_SOURCE_DIR}/check_robustness.cmake)
-# DISABLED until D holds 15 N on the stiff and the tilted board (docs/experiment.md, "Scenario D:
-# robustness": today it holds only on the soft one); the cmake -P command there runs it.
-set_tests_properties(experiment.robustness_D PROPERTIES LABELS sim DISABLED TRUE)
+# 4 operators per case (24 trials, about a minute); docs/experiment.md gives the 20-operator run.
+set_tests_properties(experiment.robustness_D PROPERTIES LABELS sim)
+teleop_test_timeout(300 experiment.robustness_D)

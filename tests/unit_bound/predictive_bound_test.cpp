@@ -170,6 +170,31 @@ TEST(PredictiveBound, AnUnconfidentWrongEstimateDoesNotBreakTheBound) {
   }
 }
 
+TEST(PredictiveBound, AConfidentEstimateTooFarIsCorrectedByTheMeasuredForce) {
+  // A confident estimate puts the surface 1 mm deeper than it is (20 N short at 2e4 N/m): the
+  // prediction alone lets the operator drive the force past the bound; anchored on the measured
+  // force from anchor_force on, the bound holds.
+  auto peak_with = [](double anchor_force) {
+    PredictiveBound::Params p;
+    p.anchor_force = anchor_force;
+    PredictiveBound gov(p);
+    Plant plant{gov, 2e4, 0.0};
+    plant.st.tip = TrackingModel::at_rest(-5e-3);
+    gov.reset(-5e-3);
+    double peak = 0.0;
+    for (int i = 0; i < 3000; ++i) {
+      PredictiveBound::Outputs out;
+      const double s_h = std::min(-5e-3 + 0.05 * i * 1e-3, 0.04);
+      gov.step(s_h, known(2e4, 1e-3), plant.st, out);
+      plant.step(out.s_d);
+      peak = std::max(peak, plant.force());
+    }
+    return peak;
+  };
+  EXPECT_LE(peak_with(5.0), 12.0);
+  EXPECT_GT(peak_with(1e4), 15.0) << "without the anchor the wrong estimate breaks the bound";
+}
+
 TEST(PredictiveBound, BacksOffWhenTheSurfaceTurnsOutCloser) {
   PredictiveBound::Params p;
   p.tracking.bandwidth_hz = 0.0;
