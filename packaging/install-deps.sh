@@ -21,7 +21,7 @@ packages=(
   # tests, benchmarks, GUI tests under a virtual display, test helpers
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth xfonts-base python3 python3-numpy
   python3-h5py
-  # tests/slurm: a one-node Slurm cluster on localhost (slurmctld, slurmd, sbatch) and its auth
+  # tests/headless/slurm: a one-node Slurm cluster on localhost (slurmctld, slurmd, sbatch) and its auth
   slurm-wlm munge
   # sanitizer and fuzzing stages of .ci/run (docs/reliability.md): libFuzzer needs clang and its runtime
   clang-14 libclang-rt-14-dev

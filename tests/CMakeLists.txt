@@ -1,6 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
-# Broken-plugin fixtures (tests/plugin_host) are built here; tests/cli uses them too.
+# Broken-plugin fixtures (tests/plugin_host) are built here; tests/headless/cli uses them too.
 set(TELEOP_FIXTURE_PLUGIN_DIR ${CMAKE_CURRENT_BINARY_DIR}/plugin_host/fixture_plugins)
 set(TELEOP_SKIP_TESTS "" CACHE STRING "Test folders not to build (developer convenience)")
 
@@ -23,12 +23,25 @@ function(teleop_scaled_timeout seconds)
   set(scaled_timeout ${scaled} PARENT_SCOPE)
 endfunction()
 
-# Every test folder (unit/, engine/, sim/, ...) registers its own targets with gtest_discover_tests.
-file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
-list(SORT test_dirs)
-foreach(dir ${test_dirs})
-  get_filename_component(name ${dir} NAME)
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt AND NOT name IN_LIST TELEOP_SKIP_TESTS)
+# The tests mirror the source tree (tests/<layer>/<component>: core/, engine/, recording/, net/,
+# headless/cli, plugins/control, ...; cross-layer ones in system/, benchmarks in bench/). A folder
+# with a CMakeLists.txt registers its own targets with gtest_discover_tests; a layer folder
+# without one is a grouping whose subfolders are added in turn.
+## teleop_add_test_folders(DIR): adds every test folder below DIR.
+function(teleop_add_test_folders parent)
+  file(GLOB dirs LIST_DIRECTORIES true ${parent}/*)
+  list(SORT dirs)
+  foreach(dir ${dirs})
+    if(NOT IS_DIRECTORY ${dir})
+      continue()
+    endif()
+    file(RELATIVE_PATH name ${CMAKE_CURRENT_SOURCE_DIR} ${dir})
+    if(name IN_LIST TELEOP_SKIP_TESTS)
+      continue()
+    elseif(NOT EXISTS ${dir}/CMakeLists.txt)
+      teleop_add_test_folders(${dir})
+      continue()
+    endif()
     # A TIMEOUT set directly would not scale: every timeout goes through teleop_test_timeout().
     file(STRINGS ${dir}/CMakeLists.txt direct REGEX "[ (]TIMEOUT +[0-9$]")
     list(FILTER direct EXCLUDE REGEX "TIMEOUT +\\$\\{scaled_timeout\\}")
@@ -36,6 +49,7 @@ foreach(dir ${test_dirs})
       message(FATAL_ERROR "tests/${name}/CMakeLists.txt sets a TIMEOUT directly ('${direct}'): "
                           "use teleop_test_timeout(SECONDS TEST...) so sanitizer builds scale it")
     endif()
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+    add_subdirectory(${dir} ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  endforeach()
+endfunction()
+teleop_add_test_folders(${CMAKE_CURRENT_SOURCE_DIR})

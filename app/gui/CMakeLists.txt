@@ -1,5 +1,5 @@
 # teleop-gui: the operator GUI as a shared library. teleop-console dlopen()s it in GUI mode, so
-# the executable itself never links Widgets, OpenGL or OSG (see tests/cli layering).
+# the executable itself never links Widgets, OpenGL or OSG (see tests/headless/cli layering).
 find_package(Qt6 COMPONENTS Widgets OpenGLWidgets PrintSupport)
 find_package(QCustomPlotQt6 QUIET)
 find_package(assimp QUIET)

@@ -1,6 +1,6 @@
 # teleop-console: entry point and headless mode. Links QtCore only (never Widgets or OpenGL).
 # The batch tables (results.csv, summary.json, quantiles) are a Qt-free library, unit-tested in
-# tests/batch.
+# tests/headless/batch.
 add_library(teleop_batch_tables STATIC batch_results.cpp batch_summary.cpp batch_claims.cpp
   batch_sweep.cpp)
 target_include_directories(teleop_batch_tables PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

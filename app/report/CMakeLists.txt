@@ -1,5 +1,5 @@
 # teleop-report: the batch report (issue 5). A separate executable that only reads files:
-# Qt Widgets + QCustomPlot, never the engine, Simbody or OSG (tests/cli layering). The headless
+# Qt Widgets + QCustomPlot, never the engine, Simbody or OSG (tests/headless/cli layering). The headless
 # console runs it after a batch from its own bin dir (build tree) or from
 # <prefix>/lib/teleop-console/teleop-report (installed).
 find_package(Qt6 COMPONENTS Widgets PrintSupport)

@@ -5,7 +5,7 @@
 
 # teleop_dhd_library(<target> <include dir of dhdc.h/drdc.h> <libraries or targets...>)
 # The Qt-free adapter compiled against a DHD/DRD API: the vendor's SDK here, the fake SDK in
-# tests/devices (the same source, so CI runs it without hardware).
+# tests/plugins/haptic_sdks (the same source, so CI runs it without hardware).
 function(teleop_dhd_library target sdk_include)
   set(dir ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   find_package(Threads REQUIRED)

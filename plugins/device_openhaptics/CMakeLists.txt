@@ -5,7 +5,7 @@
 
 # teleop_openhaptics_library(<target> <include dir of HD/hd.h> <HD library or target>)
 # The Qt-free adapter compiled against an HD API: the vendor's SDK here, the fake SDK in
-# tests/devices (the same source, so CI runs it without hardware).
+# tests/plugins/haptic_sdks (the same source, so CI runs it without hardware).
 function(teleop_openhaptics_library target hd_include hd_library)
   set(dir ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   add_library(${target} STATIC ${dir}/src/openhaptics_device.cpp)

@@ -26,7 +26,7 @@ add_executable(test_gui_recording test_gui_recording.cpp)
 target_link_libraries(test_gui_recording PRIVATE teleop-gui Qt6::Test)
 target_compile_definitions(test_gui_recording PRIVATE
   TELEOP_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios"
-  TELEOP_CHECK_EPISODE="${PROJECT_SOURCE_DIR}/tests/hdf5/check_episode.py")
+  TELEOP_CHECK_EPISODE="${PROJECT_SOURCE_DIR}/tests/recording/check_episode.py")
 find_program(XVFB_RUN xvfb-run)
 if(NOT XVFB_RUN)
   message(STATUS "tests/gui: xvfb-run not found, GUI test not registered")

@@ -32,7 +32,7 @@ if(TARGET teleop-console)
     add_test(NAME net.keystore_cli_${name}
       COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:teleop-console>;keystore;${ARGN}"
               -DEXPECT_EXIT=${exit} "-DEXPECT_REGEX=${regex}"
-              -P ${PROJECT_SOURCE_DIR}/tests/cli/run_cli.cmake)
+              -P ${PROJECT_SOURCE_DIR}/tests/headless/cli/run_cli.cmake)
     set_tests_properties(net.keystore_cli_${name} PROPERTIES LABELS net)
     teleop_test_timeout(30 net.keystore_cli_${name})
   endfunction()

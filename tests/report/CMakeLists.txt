@@ -60,7 +60,7 @@ report_test(malformed_claims_still_reports bad_claims 0
             "warning: .*summary.json: key 'claims\\[0\\].results': expected an array"
             "<h2>Claims</h2>;could not be read;no readable claim results;population-distributions.png"
             NO_HTML "✓ met" FIXTURE ${population})
-set(run_cli ${PROJECT_SOURCE_DIR}/tests/cli/run_cli.cmake)
+set(run_cli ${PROJECT_SOURCE_DIR}/tests/headless/cli/run_cli.cmake)
 add_test(NAME report.usage_exit_2
   COMMAND ${CMAKE_COMMAND} "-DCMD=${exe}" -DEXPECT_EXIT=2 "-DEXPECT_REGEX=usage: teleop-report BATCH_DIR"
           -P ${run_cli})

@@ -15,7 +15,7 @@ namespace teleop::openhaptics {
 /// Identity ("openhaptics", device) and the parameter table.
 BlockInfo block_info();
 
-/// What tests replace (the fake SDK in tests/devices uses them).
+/// What tests replace (the fake SDK in tests/plugins/haptic_sdks uses them).
 struct Hooks {
   ServoLink::Clock clock = &ServoLink::steady_seconds;  ///< the servo link's clock
 };

@@ -2,7 +2,7 @@
 
 #include <cstring>
 
-#include "../engine/builtin_registry.h"
+#include "builtin_registry.h"
 #include "teleop/engine/session.h"
 #include "teleop/remote_simbody_arm/remote_simbody_arm.h"
 

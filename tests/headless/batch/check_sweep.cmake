@@ -1,4 +1,4 @@
-# Sweep and Slurm-script checks of batch mode (issue 23), one per MODE (tests/batch/CMakeLists.txt):
+# Sweep and Slurm-script checks of batch mode (issue 23), one per MODE (tests/headless/batch/CMakeLists.txt):
 #   cmake -DEXE=teleop-console -DOUT=<scratch dir> -DMODE=<name> [-DREPORT=teleop-report]
 #         -P check_sweep.cmake
 file(REMOVE_RECURSE ${OUT})

@@ -1,4 +1,4 @@
-# Multi-step batch-mode checks, one per MODE (see tests/batch/CMakeLists.txt):
+# Multi-step batch-mode checks, one per MODE (see tests/headless/batch/CMakeLists.txt):
 #   cmake -DEXE=teleop-console -DOUT=<scratch dir> -DSCN=<resources/scenarios> -DMODE=<name>
 #         -P check_batch.cmake
 file(REMOVE_RECURSE ${OUT})

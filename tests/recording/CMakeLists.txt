@@ -1,7 +1,7 @@
 # HDF5 episodes (issue 8, docs/recording.md): recording, the ACT layout read back with Debian's
 # python3-h5py, crash safety under SIGKILL, replay, the counterfactual re-run, CSV export and bad
-# input. Command-line tests in the style of tests/cli (cmake -P run_cli.cmake).
-# The episode reader and the camera frames, Qt-free (tests/hdf5/episode_reader_test.cpp).
+# input. Command-line tests in the style of tests/headless/cli (cmake -P run_cli.cmake).
+# The episode reader and the camera frames, Qt-free (tests/recording/episode_reader_test.cpp).
 add_executable(episode_reader_tests episode_reader_test.cpp)
 target_link_libraries(episode_reader_tests PRIVATE teleop_recording GTest::gtest_main)
 gtest_discover_tests(episode_reader_tests DISCOVERY_TIMEOUT 60)
@@ -15,7 +15,7 @@ gtest_discover_tests(fuzz_regression_h5_tests DISCOVERY_TIMEOUT 60)
 set(exe $<TARGET_FILE:teleop-console>)
 set(out ${CMAKE_CURRENT_BINARY_DIR}/out)
 set(here ${CMAKE_CURRENT_SOURCE_DIR})
-set(run_cli ${PROJECT_SOURCE_DIR}/tests/cli/run_cli.cmake)
+set(run_cli ${PROJECT_SOURCE_DIR}/tests/headless/cli/run_cli.cmake)
 set(demo ${PROJECT_SOURCE_DIR}/resources/scenarios/ideal-wall-demo.yaml)
 # Debian's h5py installs for /usr/bin/python3 (docs: /work/shared/platform-notes.md).
 set(py /usr/bin/python3)
@@ -82,7 +82,7 @@ h5_cli(bad_export_not_hdf5 2 "not_hdf5.h5: cannot open the episode: not an HDF5 
        ${exe} --export-csv ${out}/bad/not_hdf5.h5 --out ${out}/bad/x.csv)
 
 if(h5py_missing)
-  message(STATUS "tests/hdf5: /usr/bin/python3 has no h5py/numpy (python3-h5py): h5py tests skipped")
+  message(STATUS "tests/recording: /usr/bin/python3 has no h5py/numpy (python3-h5py): h5py tests skipped")
   return()
 endif()
 add_test(NAME hdf5.act_layout COMMAND ${py} ${here}/check_episode.py ${out}/ep.h5 --ticks 6000)

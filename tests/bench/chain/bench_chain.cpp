@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "../engine/builtin_registry.h"
+#include "builtin_registry.h"
 #include "teleop/admittance/controller.h"
 #include "teleop/core/mapping.h"
 #include "teleop/core/orientation_filter.h"

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Real-time factor of a headless run (log written), N runs; prints min / median / max.
-#   tests/bench/bench_headless.sh [build-dir] [runs] [scenario.yaml]
+#   tests/bench/chain/bench_headless.sh [build-dir] [runs] [scenario.yaml]
 # Without a scenario: the ideal-wall demo (30 s at 1 kHz), the figure docs/benchmarks.md tracks.
 set -euo pipefail
 build=${1:-build/default}

@@ -1,5 +1,5 @@
 # Batch mode (issue 5, docs/batch.md): the statistics as unit tests, the command line as cmake -P
-# scripts that drive teleop-console (like tests/cli).
+# scripts that drive teleop-console (like tests/headless/cli).
 add_executable(batch_tests batch_tables_test.cpp batch_claims_test.cpp batch_sweep_test.cpp)
 target_link_libraries(batch_tests PRIVATE teleop_batch_tables GTest::gtest_main)
 gtest_discover_tests(batch_tests DISCOVERY_TIMEOUT 60)
@@ -53,7 +53,7 @@ batch_bad(claims_bad_key "claims_bad_key.yaml:7:5: key 'claims\\[0\\]\\.at_lest'
           ${b} --scenarios freehand --claims ${CMAKE_CURRENT_SOURCE_DIR}/fixtures/claims_bad_key.yaml
           --out ${out}/bad_claims_bad_key)
 
-# Sweeps and Slurm scripts (issue 23): tests/batch/check_sweep.cmake, one MODE each.
+# Sweeps and Slurm scripts (issue 23): tests/headless/batch/check_sweep.cmake, one MODE each.
 function(sweep_check name)
   add_test(NAME batch.${name}
     COMMAND ${CMAKE_COMMAND} -DEXE=${exe} -DOUT=${out}/${name} -DMODE=${name}

@@ -6,7 +6,7 @@
 #          wall s and per CPU s (user + sys)
 #   batch  (with BATCH=1) the 80-trial A,B,C,freehand batch with --jobs 1, report included:
 #          simulated s per CPU s and the size of trials/ per trial
-#   tests/bench/bench_speed.sh ROUNDS BUILD [BUILD...]     e.g. 3 /work/main/build/default build/default
+#   tests/bench/chain/bench_speed.sh ROUNDS BUILD [BUILD...]     e.g. 3 /work/main/build/default build/default
 set -euo pipefail
 rounds=$1
 shift

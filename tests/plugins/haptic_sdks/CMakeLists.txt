@@ -22,7 +22,7 @@ teleop_dhd_library(teleop_dhd_fake ${CMAKE_CURRENT_SOURCE_DIR}/fake_dhd/include 
 
 add_executable(device_tests
   servo_link_test.cpp openhaptics_test.cpp dhd_test.cpp device_session_test.cpp
-  ../engine/builtin_registry.cpp)
+  ${PROJECT_SOURCE_DIR}/tests/engine/builtin_registry.cpp)
 target_link_libraries(device_tests PRIVATE
   teleop_openhaptics_fake teleop_dhd_fake fake_openhaptics fake_dhd
   teleop_engine teleop_replay teleop_ideal_point teleop_admittance
@@ -49,6 +49,6 @@ foreach(p openhaptics:OpenHaptics:OPENHAPTICS dhd:Force_Dimension:FORCEDIMENSION
     add_test(NAME devices.list_plugins_says_why_${id}_is_missing
       COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:teleop-console>;--list-plugins"
               -DEXPECT_EXIT=0 "-DEXPECT_REGEX=${re}"
-              -P ${PROJECT_SOURCE_DIR}/tests/cli/run_cli.cmake)
+              -P ${PROJECT_SOURCE_DIR}/tests/headless/cli/run_cli.cmake)
   endif()
 endforeach()

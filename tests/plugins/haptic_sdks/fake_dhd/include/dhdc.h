@@ -4,7 +4,7 @@
  * x towards the user, y right, z up). Written for Teleop Console's tests; it is not the vendor's
  * header (which adds default device IDs; the adapter always passes the ID). The adapter uses
  * only the names of the constants, so the values below need not match the vendor's.
- * tests/devices/fake_dhd_control.h scripts the fake device. */
+ * tests/plugins/haptic_sdks/fake_dhd_control.h scripts the fake device. */
 #ifndef TELEOP_FAKE_DHDC_H
 #define TELEOP_FAKE_DHDC_H
 

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # Wall time of one batch with --jobs 1 and --jobs 2 (same trials, same machine, one after the
 # other) and the speed-up; also checks that both give the same results.csv.
-#   tests/bench/bench_batch.sh [scenarios] [trials] [build-dir] [extra teleop-console args...]
+#   tests/bench/chain/bench_batch.sh [scenarios] [trials] [build-dir] [extra teleop-console args...]
 # Default: ideal-wall-demo,freehand, 5 trials each, build/default. Example (issue 5's target):
-#   tests/bench/bench_batch.sh A,B,C 20
+#   tests/bench/chain/bench_batch.sh A,B,C 20
 set -euo pipefail
 scenarios=${1:-ideal-wall-demo,freehand}
 trials=${2:-5}

@@ -53,7 +53,7 @@ op::FreehandResult run_reference(std::uint64_t seed) {
 class FreehandEngine : public ::testing::TestWithParam<std::uint64_t> {};
 
 // Every operator of the population writes a finished, physical freehand trial through the
-// engine (the population's median against the human is checked by tests/operator and by the
+// engine (the population's median against the human is checked by tests/plugins/simulated_operator and by the
 // batch's claims, resources/claims/paper.yaml).
 TEST_P(FreehandEngine, EveryOperatorWritesOnTheBoard) {
   const EngineRun r = run_engine(GetParam());

@@ -2,7 +2,7 @@
 # Soak: a long headless run on the Simbody arm (scenario C) with the simulated operator writing
 # "ACG" over and over (device.repeat), sampling the process's resident memory (VmRSS) while it
 # runs; then a short run of the same scenario under valgrind's leak checker.
-#   [SOAK_SETS="k=v ..."] tests/bench/bench_soak.sh [build-dir] [sim-seconds] [leak-check-sim-seconds]
+#   [SOAK_SETS="k=v ..."] tests/bench/chain/bench_soak.sh [build-dir] [sim-seconds] [leak-check-sim-seconds]
 # Prints RSS at simulated minute 5 and at the end, the growth between them (target < 5 %), and
 # valgrind's leak summary (target: no "definitely lost" / "indirectly lost" bytes).
 # Simulated time is mapped from wall time assuming a constant real-time factor (the run's own).
