@@ -6,7 +6,7 @@
 #     [PRIVATE_INCLUDES <dirs>...])         private include directories
 #
 # The Qt-free library of a plugin; teleop_add_plugin(LIBRARY_SOURCES) calls it, and so do the
-# haptic adapters that are also built against fake SDKs in tests/devices.
+# haptic adapters that are also built against fake SDKs in tests/plugins/haptic_sdks.
 function(teleop_add_block_library target)
   cmake_parse_arguments(L "" "INCLUDE_DIR" "SOURCES;LINKS;PRIVATE_LINKS;PRIVATE_INCLUDES" ${ARGN})
   if(NOT L_SOURCES)
