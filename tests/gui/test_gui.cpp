@@ -16,6 +16,7 @@
 #include <QWheelEvent>
 #include <cmath>
 
+#include "gui_test_util.h"
 #include "main_window.h"
 #include "params_dock.h"
 #include "plot_dock.h"
@@ -39,17 +40,11 @@ int distinct_colours(const QImage& img, const QRect& r) {
 class GuiTest : public QObject {
   Q_OBJECT
  private slots:
-  void initTestCase() {
-    QSurfaceFormat f = QSurfaceFormat::defaultFormat();
-    f.setProfile(QSurfaceFormat::CompatibilityProfile);
-    f.setDepthBufferSize(24);
-    QSurfaceFormat::setDefaultFormat(f);
-  }
+  void initTestCase() { teleop::gui::test::use_console_gl_format(); }
 
   void run_switch_pause_apply() {
     MainWindow w({});
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(teleop::gui::test::show_and_wait(w));
     QVERIFY(w.open_default_scenario());
     QVERIFY(!w.scenario_actions().isEmpty());
     QVERIFY(w.windowTitle().contains(w.scenario_name()));
@@ -124,8 +119,7 @@ class GuiTest : public QObject {
   // headless run of the same scenario and seed, tick for tick (even ticks: 500 Hz drawing).
   void freehand_plot_matches_headless() {
     MainWindow w({});
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(teleop::gui::test::show_and_wait(w));
     QVERIFY(w.open_default_scenario());
     QAction* open = nullptr;
     for (QAction* a : w.scenario_actions()) {
@@ -244,8 +238,7 @@ class GuiTest : public QObject {
   // wheel and S press the tool onto the board, and the pad shows the rendered force.
   void virtual_stylus_pad() {
     MainWindow w({});
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(teleop::gui::test::show_and_wait(w));
     QAction* open = nullptr;
     for (QAction* a : w.scenario_actions()) {
       if (a->text() == QStringLiteral("virtual-stylus")) open = a;

@@ -21,6 +21,7 @@
 #include <QTreeWidget>
 #include <cmath>
 
+#include "gui_test_util.h"
 #include "loop_plot.h"
 #include "main_window.h"
 #include "params_dock.h"
@@ -75,19 +76,13 @@ bool run_until(F done, int ms) {
 class ConsoleTest : public QObject {
   Q_OBJECT
  private slots:
-  void initTestCase() {
-    QSurfaceFormat f = QSurfaceFormat::defaultFormat();
-    f.setProfile(QSurfaceFormat::CompatibilityProfile);
-    f.setDepthBufferSize(24);
-    QSurfaceFormat::setDefaultFormat(f);
-  }
+  void initTestCase() { teleop::gui::test::use_console_gl_format(); }
 
   // B's contact force reaches far below the old fixed -16 N axis: the autoscaled axis must hold
   // every plotted point of the window, keep the freehand band in view, and stay put on Hold.
   void plots_autoscale_to_scenario_b() {
     MainWindow w({});
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(teleop::gui::test::show_and_wait(w));
     QAction* b = scenario_action(w, QStringLiteral("B-"));
     QVERIFY(b);
     b->trigger();
@@ -152,8 +147,7 @@ class ConsoleTest : public QObject {
   // tooltips from the parameter table, an out-of-range value refused with the reason inline.
   void parameter_editor_is_readable_and_refuses_with_reason() {
     MainWindow w({});
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(teleop::gui::test::show_and_wait(w));
     QVERIFY(w.open_default_scenario());
     QCOMPARE(w.size(), QSize(1280, 800));
     w.params_dock()->raise();
@@ -207,8 +201,7 @@ class ConsoleTest : public QObject {
   // following starts. The state shows in the Teleop panel and as the 3D view's badge.
   void alignment_gate_blocks_following_until_aligned() {
     MainWindow w({});
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(teleop::gui::test::show_and_wait(w));
     QVERIFY(w.open_default_scenario());  // C
     QVERIFY(w.open_scenario(w.current_scenario_path(),
                             {QStringLiteral("teleop.align_tolerance=3"),
@@ -244,8 +237,7 @@ class ConsoleTest : public QObject {
   // force; the loop tab collects periods while running.
   void feedback_scale_applies_at_run_time() {
     MainWindow w({});
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(teleop::gui::test::show_and_wait(w));
     QVERIFY(w.open_default_scenario());
     w.start();
     QVERIFY(run_until(
@@ -272,8 +264,7 @@ class ConsoleTest : public QObject {
   // Before Start the view shows the scenario's initial pose and no force arrow.
   void pre_start_view_is_the_initial_pose() {
     MainWindow w({});
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(teleop::gui::test::show_and_wait(w));
     QAction* b = scenario_action(w, QStringLiteral("B-"));
     QVERIFY(b);
     b->trigger();

@@ -16,6 +16,7 @@
 #include <QTest>
 
 #include "episode_timeline.h"
+#include "gui_test_util.h"
 #include "main_window.h"
 #include "plot_dock.h"
 #include "recording_control.h"
@@ -28,17 +29,13 @@ class GuiRecordingTest : public QObject {
   Q_OBJECT
  private slots:
   void initTestCase() {
-    QSurfaceFormat f = QSurfaceFormat::defaultFormat();
-    f.setProfile(QSurfaceFormat::CompatibilityProfile);
-    f.setDepthBufferSize(24);
-    QSurfaceFormat::setDefaultFormat(f);
+    teleop::gui::test::use_console_gl_format();
     QVERIFY(tmp_.isValid());
   }
 
   void record_from_gui_then_scrub_the_episode() {
     MainWindow w({});
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(teleop::gui::test::show_and_wait(w));
     QVERIFY2(w.open_scenario(QStringLiteral(TELEOP_SOURCE_SCENARIO_DIR "/ideal-wall-demo.yaml")),
              qPrintable(w.last_error()));
 
@@ -144,8 +141,7 @@ class GuiRecordingTest : public QObject {
 
   void switching_scenario_finalizes_the_recording() {
     MainWindow w({});
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(teleop::gui::test::show_and_wait(w));
     QVERIFY2(w.open_scenario(QStringLiteral(TELEOP_SOURCE_SCENARIO_DIR "/ideal-wall-demo.yaml")),
              qPrintable(w.last_error()));
     const QString file = tmp_.filePath(QStringLiteral("switch.h5"));

@@ -8,6 +8,17 @@
 
 namespace teleop::detail {
 
+/// What every block of `sc` is told about its run (rate, seed, folders, duration).
+inline BlockContext block_context(const Scenario& sc, const std::string& resource_dir) {
+  BlockContext ctx;
+  ctx.rate_hz = sc.rate_hz;
+  ctx.seed = sc.seed;
+  ctx.scenario_dir = sc.base_dir;
+  ctx.duration_s = sc.duration;
+  ctx.resource_dir = resource_dir;
+  return ctx;
+}
+
 /// Calls the factory `Fn` of `sec.plugin` for `kind`. Throws ScenarioError naming the section
 /// when the plugin is missing or rejects its parameters.
 template <typename Fn>

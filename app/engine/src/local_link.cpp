@@ -37,14 +37,12 @@ std::uint64_t mix(std::uint64_t x) {
 }  // namespace
 
 BlockInfo local_transport_info() {
-  BlockInfo info;
-  info.id = "local";
-  info.kind = BlockKind::kTransport;
-  info.version = "1.0.0";
-  info.description =
-      "In-process link: the remote runs in the master's tick behind two emulated channels "
-      "(transport: delay, jitter, loss, bursts).";
-  return info;
+  return {.id = "local",
+          .kind = BlockKind::kTransport,
+          .version = "1.0.0",
+          .description =
+              "In-process link: the remote runs in the master's tick behind two "
+              "emulated channels (transport: delay, jitter, loss, bursts)."};
 }
 
 std::unique_ptr<RemoteLink> make_local_link(const Scenario& sc, const TransportContext& ctx) {

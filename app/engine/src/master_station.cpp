@@ -55,12 +55,7 @@ MasterStation::MasterStation(const Scenario& sc, const BlockRegistry& registry,
                              const std::string& resource_dir, const FaultPlan& faults,
                              EventLog& log)
     : log_(log) {
-  BlockContext ctx;
-  ctx.rate_hz = sc.rate_hz;
-  ctx.seed = sc.seed;
-  ctx.scenario_dir = sc.base_dir;
-  ctx.duration_s = sc.duration;
-  ctx.resource_dir = resource_dir;
+  const BlockContext ctx = detail::block_context(sc, resource_dir);
   device_ = detail::create_block<DeviceFactoryFn>(sc, registry, BlockKind::kDevice, sc.device, ctx);
   feedback_ =
       detail::create_block<FeedbackFactoryFn>(sc, registry, BlockKind::kFeedback, sc.feedback, ctx);

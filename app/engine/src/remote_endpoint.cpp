@@ -32,12 +32,7 @@ RemoteEndpoint::RemoteEndpoint(std::unique_ptr<Controller> controller,
 std::unique_ptr<RemoteEndpoint> RemoteEndpoint::create(const Scenario& sc,
                                                        const BlockRegistry& registry,
                                                        const std::string& resource_dir) {
-  BlockContext ctx;
-  ctx.rate_hz = sc.rate_hz;
-  ctx.seed = sc.seed;
-  ctx.scenario_dir = sc.base_dir;
-  ctx.duration_s = sc.duration;
-  ctx.resource_dir = resource_dir;
+  const BlockContext ctx = detail::block_context(sc, resource_dir);
   auto controller = detail::create_block<ControllerFactoryFn>(sc, registry, BlockKind::kController,
                                                               sc.controller, ctx);
   std::unique_ptr<Remote> remote =

@@ -169,14 +169,13 @@ class DdsLink final : public RemoteLink {
 }  // namespace
 
 BlockInfo dds_transport_info() {
-  BlockInfo info;
-  info.id = "dds";
-  info.kind = BlockKind::kTransport;
-  info.version = "1.0.0";
-  info.description =
-      "Link over Eclipse Cyclone DDS to teleop-remote (ROS 2 topic and type names, optional DDS "
-      "Security; keys transport.dds.* of the transport: section).";
-  return info;
+  return {.id = "dds",
+          .kind = BlockKind::kTransport,
+          .version = "1.0.0",
+          .description =
+              "Link over Eclipse Cyclone DDS to teleop-remote (ROS 2 topic and type "
+              "names, optional DDS Security; keys transport.dds.* of the transport: "
+              "section)."};
 }
 
 std::unique_ptr<RemoteLink> make_dds_link(const Scenario& sc, const TransportContext&) {

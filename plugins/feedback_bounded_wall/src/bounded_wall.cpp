@@ -2,67 +2,61 @@
 
 #include <cmath>
 
+#include "teleop/core/param_fields.h"
+
 namespace teleop::bounded_wall {
 
+namespace {
+constexpr const char* kId = "bounded_wall";
+using Params = BoundedWallFeedback::Params;
+using TankParams = EnergyTank::Params;
+
+ParamFields<Params> fields() {
+  return join<Params>({
+      {
+          field("stiffness", "N/m", &Params::stiffness, 0.0, 1e5,
+                "Haptic stiffness K_h per device axis, on p_h - p_c (p_d - p_c at the bound)."),
+          field("damping", "N s/m", &Params::damping, 0.0, 1e3,
+                "Haptic damping D_h per device axis, on the admittance error rate."),
+          field("wall.stiffness", "N/m", &Params::wall_stiffness, 0.0, 1e5,
+                "Stiffness K_w of the virtual wall on p_h - p_d while the bound holds."),
+          field("wall.damping", "N s/m", &Params::wall_damping, 0.0, 1e3,
+                "Damping of the wall along its normal (stylus side)."),
+          field("device_force_limit", "N", &Params::device_force_limit, 0.0, 100.0,
+                "Peak rendered force; the output magnitude is scaled down to it."),
+          field("tank.enabled", &Params::tank,
+                "Energy tank on the haptic port (logged as tank_J when set in the scenario)."),
+      },
+      nested(&Params::tank_params,
+             ParamFields<TankParams>{
+                 field("tank.initial", "J", &TankParams::initial, 0.0, 100.0,
+                       "Energy in the tank at engagement."),
+                 field("tank.capacity", "J", &TankParams::capacity, 0.0, 1000.0,
+                       "Largest energy the tank holds."),
+             }),
+  });
+}
+}  // namespace
+
 BlockInfo block_info() {
-  BlockInfo info;
-  info.id = "bounded_wall";
-  info.kind = BlockKind::kFeedback;
-  info.version = "1.0.0";
-  info.description =
-      "Virtualized feedback with a virtual wall at the force bound, passive through an energy "
-      "tank (scenario D).";
-  info.params = {
-      vec3_param("stiffness", "N/m", Vec3::Constant(25.0), 0.0, 1e5,
-                 "Haptic stiffness K_h per device axis, on p_h - p_c (p_d - p_c at the bound)."),
-      vec3_param("damping", "N s/m", Vec3::Constant(2.0), 0.0, 1e3,
-                 "Haptic damping D_h per device axis, on the admittance error rate."),
-      scalar_param("wall.stiffness", "N/m", 1000.0, 0.0, 1e5,
-                   "Stiffness K_w of the virtual wall on p_h - p_d while the bound holds."),
-      scalar_param("wall.damping", "N s/m", 5.0, 0.0, 1e3,
-                   "Damping of the wall along its normal (stylus side)."),
-      scalar_param("device_force_limit", "N", 3.3, 0.0, 100.0,
-                   "Peak rendered force; the output magnitude is scaled down to it."),
-      bool_param("tank.enabled", true,
-                 "Energy tank on the haptic port (logged as tank_J when set in the scenario)."),
-      scalar_param("tank.initial", "J", 0.05, 0.0, 100.0, "Energy in the tank at engagement."),
-      scalar_param("tank.capacity", "J", 0.5, 0.0, 1000.0, "Largest energy the tank holds."),
-  };
-  return info;
+  return {.id = kId,
+          .kind = BlockKind::kFeedback,
+          .version = "1.0.0",
+          .description =
+              "Virtualized feedback with a virtual wall at the force bound, passive through an "
+              "energy tank (scenario D).",
+          .params = param_table(fields())};
 }
 
 std::unique_ptr<Feedback> make_feedback(const ParamValues& values, const BlockContext& ctx) {
-  const ParamValues v = resolve_params("bounded_wall", block_info().params, values);
+  Params p = read_params(kId, fields(), values);
   if (ctx.rate_hz <= 0) throw ConfigError("bounded_wall: rate_hz must be positive");
-  BoundedWallFeedback::Params p;
-  p.stiffness = v.vec3("stiffness");
-  p.damping = v.vec3("damping");
-  p.wall_stiffness = v.scalar("wall.stiffness");
-  p.wall_damping = v.scalar("wall.damping");
-  p.device_force_limit = v.scalar("device_force_limit");
-  p.tank = v.flag("tank.enabled");
-  p.tank_params.initial = v.scalar("tank.initial");
-  p.tank_params.capacity = v.scalar("tank.capacity");
   p.dt = 1.0 / static_cast<double>(ctx.rate_hz);
   return std::make_unique<BoundedWallFeedback>(p);
 }
 
 BoundedWallFeedback::BoundedWallFeedback(const Params& p) : params_(p), tank_(p.tank_params) {
-  if (!(p.stiffness.minCoeff() >= 0.0) || !all_finite(p.stiffness)) {
-    throw ConfigError("bounded_wall: parameter 'stiffness' must be >= 0");
-  }
-  if (!(p.damping.minCoeff() >= 0.0) || !all_finite(p.damping)) {
-    throw ConfigError("bounded_wall: parameter 'damping' must be >= 0");
-  }
-  if (!(p.wall_stiffness >= 0.0) || !std::isfinite(p.wall_stiffness)) {
-    throw ConfigError("bounded_wall: parameter 'wall.stiffness' must be >= 0");
-  }
-  if (!(p.wall_damping >= 0.0) || !std::isfinite(p.wall_damping)) {
-    throw ConfigError("bounded_wall: parameter 'wall.damping' must be >= 0");
-  }
-  if (!(p.device_force_limit >= 0.0)) {
-    throw ConfigError("bounded_wall: parameter 'device_force_limit' must be >= 0");
-  }
+  check_params(kId, fields(), p);
   if (!(p.dt > 0.0)) throw ConfigError("bounded_wall: the sample period must be positive");
 }
 

@@ -53,8 +53,8 @@ op::FreehandResult run_reference(std::uint64_t seed) {
 class FreehandEngine : public ::testing::TestWithParam<std::uint64_t> {};
 
 // Every operator of the population writes a finished, physical freehand trial through the
-// engine (the population's median against the human is checked by tests/plugins/simulated_operator and by the
-// batch's claims, resources/claims/paper.yaml).
+// engine (the population's median against the human is checked by tests/plugins/simulated_operator
+// and by the batch's claims, resources/claims/paper.yaml).
 TEST_P(FreehandEngine, EveryOperatorWritesOnTheBoard) {
   const EngineRun r = run_engine(GetParam());
   std::printf("seed %llu: engine mean %.3f N peak %.3f N over %lld contact samples\n",

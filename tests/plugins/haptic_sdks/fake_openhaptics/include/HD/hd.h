@@ -2,8 +2,8 @@
  * declared from the public HD API reference (names, argument types, units: positions in mm,
  * forces in N, column-major 4x4 transforms). Written for Teleop Console's tests; it is not the
  * vendor's header. The numeric values of the constants are this fake's own: the adapter only
- * uses the names, so it compiles unchanged against the real SDK. tests/plugins/haptic_sdks/fake_hd_control.h
- * scripts the fake device. */
+ * uses the names, so it compiles unchanged against the real SDK.
+ * tests/plugins/haptic_sdks/fake_hd_control.h scripts the fake device. */
 #ifndef TELEOP_FAKE_HD_H
 #define TELEOP_FAKE_HD_H
 
