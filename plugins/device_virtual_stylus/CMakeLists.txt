@@ -21,7 +21,7 @@ if(TARGET teleop_plugin_sdk_gui)
   set_target_properties(teleop-vstylus-panel PROPERTIES
     AUTOMOC ON
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${panel_subdir}
-    INSTALL_RPATH "$ORIGIN/.."
+    INSTALL_RPATH "$ORIGIN;$ORIGIN/.."  # lib/teleop-console (teleop-core, teleop-engine), lib/
     TELEOP_PRIVATE_LIBRARY ON)  # packaging/: off the linker path, no ldconfig trigger
   install(TARGETS teleop-vstylus-panel LIBRARY DESTINATION ${panel_subdir})
   add_dependencies(device_virtual_stylus teleop-vstylus-panel)
