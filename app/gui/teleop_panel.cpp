@@ -5,6 +5,7 @@
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QLabel>
+#include <QPushButton>
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
@@ -105,6 +106,14 @@ TeleopPanel::TeleopPanel(QWidget* parent) : QWidget(parent) {
   form->addRow(tr("Max rendered force"), max_force_);
   form->addRow(tr("Align within"), align_tol_);
   form->addRow(tr("Catch-up rate"), align_rate_);
+  register_ = new QPushButton(tr("Register alignment here"), this);
+  register_->setObjectName(QStringLiteral("registerAlignment"));
+  register_->setToolTip(
+      tr("Take the stylus's and the robot's orientations of now as aligned (sets "
+         "teleop.tool_rotation; Save as scenario keeps it). Hold the stylus in its home pose."));
+  register_->setEnabled(false);
+  connect(register_, &QPushButton::clicked, this, [this] { register_alignment(); });
+  form->addRow(register_);
   for (QDoubleSpinBox* b : {scale_, feedback_, max_force_, align_tol_, align_rate_})
     connect(b, &QDoubleSpinBox::valueChanged, this, &TeleopPanel::read_controls);
   for (QCheckBox* c : {lock_t_, lock_r_})
@@ -136,6 +145,7 @@ TeleopPanel::TeleopPanel(QWidget* parent) : QWidget(parent) {
 
 void TeleopPanel::set_scenario(const Scenario& sc) {
   params_ = TeleopModes::configure(sc.teleop, sc.rate_hz);
+  R_hb_to_rb_ = StylusMapping::configure(sc.mapping).R_hb_to_rb;
   write_controls();
   const double force_limit = sc.safety.scalar("force_limit");
   const double render_limit = sc.safety.scalar("render_force_limit");
@@ -153,6 +163,8 @@ void TeleopPanel::set_scenario(const Scenario& sc) {
 }
 
 void TeleopPanel::show_status(const TeleopStatus& s, const TickRecord& r, bool have) {
+  last_ = r;
+  register_->setEnabled(have);
   if (state_->text() == s.text && state_->property("colour").value<QColor>() == s.colour &&
       have == shown_have_ && r.teleop_phase == shown_phase_)
     return;  // 60 Hz: only repaint on a change (a style sheet re-polishes the widget)
@@ -175,6 +187,17 @@ void TeleopPanel::show_status(const TeleopStatus& s, const TickRecord& r, bool h
 }
 
 QString TeleopPanel::state_text() const { return state_->text(); }
+
+bool TeleopPanel::register_alignment() {
+  if (!register_->isEnabled()) return false;
+  // TickRecord quaternions are stored x, y, z, w, as Eigen's array constructor reads them.
+  const Quat stylus = Quat(last_.stylus_q.data()).normalized();
+  const Quat robot = Quat(last_.q_ee.data()).normalized();
+  params_.tool_rotation =
+      Quat(TeleopModes::registered_tool_rotation(R_hb_to_rb_, stylus, robot)).normalized();
+  emit changed(params_);
+  return true;
+}
 
 void TeleopPanel::set_params(const TeleopModes::Params& p) {
   params_ = p;

@@ -7,6 +7,7 @@
 #include <QString>
 #include <QWidget>
 
+#include "teleop/core/mapping.h"
 #include "teleop/core/teleop_modes.h"
 #include "teleop/engine/scenario.h"
 #include "teleop/engine/tick_record.h"
@@ -14,6 +15,7 @@
 class QCheckBox;
 class QDoubleSpinBox;
 class QLabel;
+class QPushButton;
 
 namespace teleop::gui {
 
@@ -48,6 +50,10 @@ class TeleopPanel : public QWidget {
   QDoubleSpinBox* align_tolerance_box() const { return align_tol_; }
   QCheckBox* lock_translation_box() const { return lock_t_; }
   QCheckBox* lock_rotation_box() const { return lock_r_; }
+  QPushButton* register_button() const { return register_; }
+  /// Registers the stylus to the tool at the last shown record (tool_rotation such that the
+  /// stylus and the robot are aligned there) and emits changed(); false before the first tick.
+  bool register_alignment();
 
  signals:
   /// The user changed a mode: apply `p` at the next tick boundary.
@@ -58,6 +64,8 @@ class TeleopPanel : public QWidget {
   void write_controls();
 
   TeleopModes::Params params_;
+  Mat3 R_hb_to_rb_ = Mat3::Identity();  ///< the scenario's mapping rotation
+  TickRecord last_{};                   ///< the last record shown
   bool writing_ = false;
   bool shown_have_ = false;
   std::uint8_t shown_phase_ = 255;
@@ -70,6 +78,7 @@ class TeleopPanel : public QWidget {
   QDoubleSpinBox* max_force_ = nullptr;
   QDoubleSpinBox* align_tol_ = nullptr;
   QDoubleSpinBox* align_rate_ = nullptr;
+  QPushButton* register_ = nullptr;
   QLabel* limits_ = nullptr;
   QLabel* about_ = nullptr;
 };

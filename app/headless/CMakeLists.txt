@@ -8,7 +8,7 @@ target_link_libraries(teleop_batch_tables PUBLIC teleop_engine PRIVATE yaml-cpp)
 
 add_executable(teleop-console main.cpp headless_run.cpp run_loop.cpp
   batch_plan.cpp batch_manifest.cpp batch_run.cpp batch_merge.cpp batch_slurm.cpp progress.cpp
-  report_tool.cpp
+  report_tool.cpp alignment_registration.cpp
   keystore_command.cpp)
 target_link_libraries(teleop-console PRIVATE
   teleop_batch_tables teleop_plugin_host teleop_recording teleop_keystore teleop_engine

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "alignment_registration.h"
 #include "run_loop.h"
 #include "teleop/engine/run_writer.h"
 #include "teleop/engine/scenario.h"
@@ -228,6 +229,10 @@ int run_headless(const HeadlessOptions& opt) {
     if (!opt.replay_device.isEmpty())
       open_loop = replace_device(scenario, registry, opt.replay_device);
     Session session(scenario, registry, host::resource_dir().toStdString());
+    if (opt.register_alignment) {
+      print_alignment_registration(session, stdout);
+      return 0;
+    }
     RunWriter writer(out_dir.toStdString(), scenario);
     if (const std::string peer = session.link().peer(); !peer.empty() && !opt.quiet)
       std::printf("connected  %s\n", peer.c_str());  // who is on the other side (dds)

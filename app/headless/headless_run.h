@@ -21,9 +21,10 @@ struct HeadlessOptions {
   QStringList sets;         ///< "key.path=value" overrides, in order
   QStringList plugin_dirs;  ///< extra plugin folders (--plugin-path)
   bool quiet = false;
-  QString record;         ///< --record: HDF5 episode to write (empty: none)
-  QString record_rate;    ///< --record-rate (Hz) of the ACT datasets; empty: 50
-  QString replay_device;  ///< --replay-device: episode whose stylus replaces the device
+  QString record;                   ///< --record: HDF5 episode to write (empty: none)
+  QString record_rate;              ///< --record-rate (Hz) of the ACT datasets; empty: 50
+  QString replay_device;            ///< --replay-device: episode whose stylus replaces the device
+  bool register_alignment = false;  ///< --register-alignment: print the registration and exit
 };
 
 /// `--export-csv EPISODE --out CSV`: writes the episode's /raw/ streams as CSV. Returns 0, or 2

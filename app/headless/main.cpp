@@ -157,14 +157,22 @@ int main(int argc, char** argv) {
       QStringLiteral("Write the episode's /raw/ streams to --out as CSV (one column per signal) "
                      "and exit."),
       QStringLiteral("EP.h5"));
+  const QCommandLineOption register_alignment(
+      QStringLiteral("register-alignment"),
+      QStringLiteral("Print the teleop.tool_rotation that registers the device's first stylus "
+                     "orientation to the robot's initial one (the alignment gate's reference; "
+                     "hold the stylus in its home pose) and exit."));
   const teleop::host::RunOptions run;  // shared with the GUI
   const auto& [scenario, seed, duration, set, plugin_path, out, quiet, record] = run;
   cli.addOption(headless);
   run.add_to(cli);
-  cli.addOptions({list,      params,    batch,        scenarios,     trials,
-                  jobs,      shard,     claims,       sweep,         sweep_zip,
-                  slurm,     slurm_opt, slurm_shards, slurm_dry_run, no_report,
-                  keep_logs, merge,     record_rate,  replay_device, export_csv});
+  cli.addOptions({list,          params,        batch,
+                  scenarios,     trials,        jobs,
+                  shard,         claims,        sweep,
+                  sweep_zip,     slurm,         slurm_opt,
+                  slurm_shards,  slurm_dry_run, no_report,
+                  keep_logs,     merge,         record_rate,
+                  replay_device, export_csv,    register_alignment});
   const teleop::host::GuiOptions gui;  // listed in --help, refused below
   gui.add_to(cli);
   if (!cli.parse(QCoreApplication::arguments())) {
@@ -276,6 +284,7 @@ int main(int argc, char** argv) {
   opt.record = cli.value(record);
   opt.record_rate = cli.value(record_rate);
   opt.replay_device = cli.value(replay_device);
+  opt.register_alignment = cli.isSet(register_alignment);
 
   return teleop::app::run_headless(opt);
 }

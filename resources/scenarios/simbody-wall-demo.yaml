@@ -43,3 +43,12 @@ safety:
 
 metrics:
   axis: z
+
+# The alignment gate (docs/gui.md): after every engage (a clutch release, a scenario switch) the
+# robot follows only once the stylus is within align_tolerance of its registered orientation:
+# the stylus at rest (identity in the device frame) holds the tool as the robot starts, as
+#   teleop-console --headless --scenario simbody-wall-demo --register-alignment
+# prints it.
+teleop:
+  align_tolerance: 10                # deg
+  tool_rotation: [[1, 0, 0], [0, -1, 0], [0, 0, -1]]

@@ -58,3 +58,11 @@ metrics:
   human_mean_N: -7.25
   human_peak_N: -12.16
   axis: z
+
+# Alignment gate: off until you register your device. Hold the stylus in its home pose, run
+# `teleop-console --headless --scenario touch-C --register-alignment` (or press "Register alignment
+# here" in the Teleop dock and save the scenario), put the printed tool_rotation here and set
+# align_tolerance (10 deg in the simulated scenarios): after every clutch the robot then follows
+# only once the stylus is back within that angle of the tool.
+teleop:
+  align_tolerance: 0                 # deg; 0: gate off

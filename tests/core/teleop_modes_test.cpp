@@ -132,6 +132,43 @@ TEST(TeleopModes, CatchUpSlewsAtTheRateThenFollows) {
   EXPECT_NEAR(ticks, 484, 2);
 }
 
+// Registration: the tool_rotation from a stylus and a robot orientation makes that pair aligned,
+// whatever the mapping's frame rotation; after a clutch the gate measures from that relation.
+TEST(TeleopModes, RegisteredToolRotationAlignsThePosesItWasTakenAt) {
+  const Mat3 R_hb_to_rb =
+      Quat(Eigen::AngleAxisd(0.9, Vec3(1, -2, 0.5).normalized())).toRotationMatrix();
+  const Quat stylus(Eigen::AngleAxisd(-0.4, Vec3(0.3, 1, 0).normalized()));
+  const Quat robot(Eigen::AngleAxisd(2.6, Vec3(0, 0.2, 1).normalized()));
+  auto p = params({{"align_tolerance", num(10.0)}});
+  EXPECT_GT(TeleopModes::alignment_angle(p, R_hb_to_rb, stylus, robot), 1.0);  // identity: off
+  const Mat3 r = TeleopModes::registered_tool_rotation(R_hb_to_rb, stylus, robot);
+  EXPECT_NEAR((r * r.transpose() - Mat3::Identity()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(r.determinant(), 1.0, 1e-12);
+  p.tool_rotation = Quat(r);
+  EXPECT_NEAR(TeleopModes::alignment_angle(p, R_hb_to_rb, stylus, robot), 0.0, 1e-7);
+
+  // The first engage at the registered poses follows at once, as the shipped scenarios do.
+  auto s = TeleopModes::make_state();
+  TeleopModes::Outputs out;
+  TeleopModes::Inputs in = at({0, 0, 0}, stylus, true);
+  in.robot_now.q = robot;
+  in.R_hb_to_rb = R_hb_to_rb;
+  TeleopModes::step(p, s, in, out);
+  EXPECT_TRUE(out.engaged);
+  EXPECT_TRUE(out.just_aligned);
+  // Clutch, turn the stylus 15 deg, re-engage: the robot holds until it is back within 10 deg.
+  in.engaged = false;
+  TeleopModes::step(p, s, in, out);
+  in.engaged = true;
+  in.stylus.q = stylus * Quat(Eigen::AngleAxisd(15.0 * kPi / 180, Vec3::UnitX()));
+  TeleopModes::step(p, s, in, out);
+  EXPECT_FALSE(out.engaged);
+  EXPECT_NEAR(s.align_error, 15.0 * kPi / 180, 1e-7);
+  in.stylus.q = stylus * Quat(Eigen::AngleAxisd(9.0 * kPi / 180, Vec3::UnitX()));
+  TeleopModes::step(p, s, in, out);
+  EXPECT_TRUE(out.engaged);
+}
+
 TEST(TeleopModes, FeedbackScaleAndCap) {
   const auto p = params({{"feedback_scale", num(0.5)}, {"max_feedback_force", num(2.0)}});
   EXPECT_NEAR((TeleopModes::scale_force(p, {0, 0, 2}) - Vec3(0, 0, 1)).norm(), 0.0, 1e-15);

@@ -15,6 +15,7 @@
 #include <QHeaderView>
 #include <QLineEdit>
 #include <QMenuBar>
+#include <QPushButton>
 #include <QSurfaceFormat>
 #include <QTabWidget>
 #include <QTest>
@@ -230,6 +231,34 @@ class ConsoleTest : public QObject {
     QCOMPARE(int(w.last_record().engaged), 1);
     QVERIFY(w.teleop()->state_text().startsWith(QStringLiteral("FOLLOWING")));
     QVERIFY(w.scene()->badge_text().startsWith(QStringLiteral("FOLLOWING")));
+    w.pause();
+  }
+
+  // The default scenario ships with the gate on and a registered tool: the operator follows at
+  // once. With a wrong tool_rotation the robot holds; "Register alignment here" (clicked as a
+  // user does) takes the poses of now as aligned and following starts without a catch-up.
+  void registered_gate_is_on_by_default_and_register_releases_it() {
+    MainWindow w({});
+    QVERIFY(teleop::gui::test::show_and_wait(w));
+    QVERIFY(w.open_default_scenario());  // C
+    QCOMPARE(w.teleop()->align_tolerance_box()->value(), 10.0);
+    QVERIFY(!w.teleop()->register_button()->isEnabled());  // nothing measured yet
+    w.start();
+    QVERIFY(run_until([&] { return w.last_record().teleop_phase == 2; }, 6000));
+    w.pause();
+    QVERIFY(w.open_scenario(w.current_scenario_path(),
+                            {QStringLiteral("teleop.tool_rotation=[[0,-1,0],[1,0,0],[0,0,1]]")}));
+    w.start();
+    QVERIFY(run_until([&] { return w.last_record().teleop_phase == 1; }, 6000));
+    QTest::qWait(300);
+    QCOMPARE(int(w.last_record().teleop_phase), int(teleop::TeleopPhase::kAligning));
+    QVERIFY(w.teleop()->register_button()->isEnabled());
+    QTest::mouseClick(w.teleop()->register_button(), Qt::LeftButton);
+    QVERIFY(run_until([&] { return w.last_record().teleop_phase == 2; }, 3000));
+    QCOMPARE(int(w.last_record().engaged), 1);
+    QVERIFY(w.teleop()->state_text().startsWith(QStringLiteral("FOLLOWING")));
+    const Eigen::Matrix3d r = w.teleop()->params().tool_rotation.toRotationMatrix();
+    QVERIFY((r - Eigen::Vector3d(1, -1, -1).asDiagonal().toDenseMatrix()).norm() < 0.05);
     w.pause();
   }
 

@@ -8,6 +8,12 @@ namespace teleop {
 
 namespace {
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
+
+// The robot orientation the gate expects for the stylus orientation `stylus_q`.
+Quat aligned_orientation(const TeleopModes::Params& p, const Mat3& R_hb_to_rb,
+                         const Quat& stylus_q) noexcept {
+  return (Quat(R_hb_to_rb) * stylus_q * p.tool_rotation).normalized();
+}
 }  // namespace
 
 constexpr EnumName<TeleopPhase> kTeleopPhases[] = {
@@ -131,7 +137,7 @@ void TeleopModes::step(const Params& p, State& s, const Inputs& in, Outputs& out
     s.hold_q = in.robot_now.q;
   }
   if (s.phase == TeleopPhase::kAligning) {
-    const Quat target = (Quat(in.R_hb_to_rb) * out.stylus.q * p.tool_rotation).normalized();
+    const Quat target = aligned_orientation(p, in.R_hb_to_rb, out.stylus.q);
     if (p.align_rate > 0.0) {
       const double angle = s.hold_q.angularDistance(target);
       const double max_step = p.align_rate * p.dt;
@@ -157,6 +163,16 @@ Vec3 TeleopModes::scale_force(const Params& p, const Vec3& f) noexcept {
     if (n > p.max_feedback_force) out *= p.max_feedback_force / n;
   }
   return out;
+}
+
+Mat3 TeleopModes::registered_tool_rotation(const Mat3& R_hb_to_rb, const Quat& stylus_q,
+                                           const Quat& robot_q) noexcept {
+  return ((Quat(R_hb_to_rb) * stylus_q).conjugate() * robot_q).normalized().toRotationMatrix();
+}
+
+double TeleopModes::alignment_angle(const Params& p, const Mat3& R_hb_to_rb, const Quat& stylus_q,
+                                    const Quat& robot_q) noexcept {
+  return robot_q.normalized().angularDistance(aligned_orientation(p, R_hb_to_rb, stylus_q));
 }
 
 }  // namespace teleop

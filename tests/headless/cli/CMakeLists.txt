@@ -18,6 +18,14 @@ cli_test(missing_scenario_exit_2 2 "nope.yaml: cannot open"
          ${exe} --headless --scenario ${data}/nope.yaml --out ${out}/nope)
 cli_test(gui_option_headless_exit_2 2 "--screenshot is a GUI option; run without --headless"
          ${exe} --headless --screenshot ${out}/x.png)
+# The alignment gate's registration (docs/gui.md): the shipped C is registered already (0 deg), the
+# printed tool_rotation is the half turn about x; with an identity tool_rotation the gate is 180 deg off.
+cli_test(register_alignment_of_c 0
+         "gate measures 0.0 deg here;tool_rotation: \\[\\[1, 0, 0\\], \\[0, -1, 0\\], \\[0, 0, -1\\]\\]"
+         ${exe} --headless --scenario C-virtual-feedback-saturation --register-alignment)
+cli_test(register_alignment_unregistered 0 "gate measures 180.0 deg here"
+         ${exe} --headless --scenario C-virtual-feedback-saturation --register-alignment
+         --set "teleop.tool_rotation=[[1,0,0],[0,1,0],[0,0,1]]")
 # Bad input (docs/reliability.md): exit 2, a message naming the file, line and key, no results.
 function(cli_bad name regex)
   add_test(NAME cli.bad_${name}_exit_2

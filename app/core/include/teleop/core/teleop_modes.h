@@ -87,6 +87,16 @@ class TeleopModes {
   static void step(const Params& p, State& s, const Inputs& in, Outputs& out) noexcept;
   /// The force rendered after the feedback scale and cap.
   static Vec3 scale_force(const Params& p, const Vec3& f) noexcept;
+  /// Registration of the stylus to the tool: the tool_rotation R_Re^He = (R_Hb^Rb q_stylus)^-1
+  /// q_robot under which the stylus orientation `stylus_q` and the robot orientation `robot_q`
+  /// are aligned (the gate's angle is 0 there). Hold the stylus in its home pose with the robot
+  /// in its initial pose, register, and the gate then measures how far the operator's hand is
+  /// from that relation after every clutch.
+  static Mat3 registered_tool_rotation(const Mat3& R_hb_to_rb, const Quat& stylus_q,
+                                       const Quat& robot_q) noexcept;
+  /// The gate's alignment angle (rad) between `robot_q` and R_Hb^Rb `stylus_q` R_Re^He.
+  static double alignment_angle(const Params& p, const Mat3& R_hb_to_rb, const Quat& stylus_q,
+                                const Quat& robot_q) noexcept;
 };
 
 }  // namespace teleop
