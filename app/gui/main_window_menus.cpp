@@ -14,6 +14,7 @@
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QSettings>
 #include <QStandardPaths>
@@ -132,6 +133,15 @@ void MainWindow::build_menus() {
     p.motion_scale = 1.0;
     teleop_->set_params(p);
   });
+  teleop->addSeparator();
+  QAction* reg = teleop->addAction(
+      tr("&Register alignment here"), QKeySequence(Qt::CTRL | Qt::Key_G), this, [this] {
+        if (!teleop_->register_alignment())
+          statusBar()->showMessage(tr("Register alignment: start the run first (no "
+                                      "stylus or robot pose measured yet)"),
+                                   5000);
+      });
+  reg->setToolTip(teleop_->register_button()->toolTip());
 
   QMenu* plugins = menuBar()->addMenu(tr("&Plugins"));
   plugins->addAction(tr("&Plugins…"), this, &MainWindow::show_plugins_dialog);
