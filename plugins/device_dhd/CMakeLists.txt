@@ -36,8 +36,4 @@ if(FORCEDIMENSION_USB_LIBRARY)
   list(APPEND fd_libs ${FORCEDIMENSION_USB_LIBRARY})
 endif()
 teleop_dhd_library(teleop_dhd ${FORCEDIMENSION_INCLUDE_DIR} ${fd_libs})
-teleop_add_plugin(device_dhd
-  LIBRARY teleop_dhd
-  INFO_HEADER teleop/dhd/dhd_device.h
-  INFO_FUNCTION teleop::dhd::block_info
-  FACTORY teleop::dhd::create_device)
+teleop_add_folder_plugin(teleop_dhd)

@@ -26,8 +26,4 @@ endif()
 message(STATUS "device_openhaptics: using ${OPENHAPTICS_HD_LIBRARY}")
 
 teleop_openhaptics_library(teleop_openhaptics ${OPENHAPTICS_INCLUDE_DIR} ${OPENHAPTICS_HD_LIBRARY})
-teleop_add_plugin(device_openhaptics
-  LIBRARY teleop_openhaptics
-  INFO_HEADER teleop/openhaptics/openhaptics_device.h
-  INFO_FUNCTION teleop::openhaptics::block_info
-  FACTORY teleop::openhaptics::create_device)
+teleop_add_folder_plugin(teleop_openhaptics)

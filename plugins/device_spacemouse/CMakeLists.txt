@@ -16,11 +16,5 @@ endif()
 message(STATUS "device_spacemouse: using ${SPNAV_LIBRARY}")
 
 # Qt-free block library: the rate integrator (no libspnav) + the Device talking to spacenavd.
-teleop_add_plugin(device_spacemouse
-  LIBRARY teleop_spacemouse
-  LIBRARY_SOURCES src/rate_input.cpp src/spacemouse_device.cpp
-  PRIVATE_INCLUDES ${SPNAV_INCLUDE_DIR} ${SPNAV_X11_INCLUDE_DIR}
-  PRIVATE_LINKS ${SPNAV_LIBRARY}
-  INFO_HEADER teleop/spacemouse/spacemouse_device.h
-  INFO_FUNCTION teleop::spacemouse::block_info
-  FACTORY teleop::spacemouse::create_device)
+teleop_add_folder_plugin(teleop_spacemouse
+  PRIVATE_INCLUDES ${SPNAV_INCLUDE_DIR} ${SPNAV_X11_INCLUDE_DIR} PRIVATE_LINKS ${SPNAV_LIBRARY})
