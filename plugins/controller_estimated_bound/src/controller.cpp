@@ -18,7 +18,7 @@ double period(const BlockContext& ctx) {
 PredictiveBound::Params bound_params(const ParamValues& v, double dt) {
   PredictiveBound::Params p = PredictiveBound::params_from(v);
   p.mass = v.vec3("mass").z();
-  p.damping = v.scalar("bound.contact_damping");  // the damping near and in contact
+  p.damping = p.contact_damping;  // the damping near and in contact
   p.stiffness = v.vec3("stiffness").z();
   p.fallback_stiffness = v.scalar("estimator.stiffness_max");
   p.dt = dt;
@@ -57,9 +57,9 @@ EstimatedBoundController::EstimatedBoundController(const ParamValues& resolved,
   const Vec3 m = resolved.vec3("mass"), d = resolved.vec3("damping"),
              k = resolved.vec3("stiffness");
   z_free_ = teleop::admittance::zoh_transition(m.z(), d.z(), k.z(), period(ctx));
-  z_contact_ = teleop::admittance::zoh_transition(m.z(), resolved.scalar("bound.contact_damping"),
-                                                  k.z(), period(ctx));
-  damping_distance_ = resolved.scalar("bound.damping_distance");
+  z_contact_ = teleop::admittance::zoh_transition(m.z(), bound_.params().contact_damping, k.z(),
+                                                  period(ctx));
+  damping_distance_ = bound_.params().damping_distance;
 }
 
 void EstimatedBoundController::reset(const Pose& current) noexcept {

@@ -2,66 +2,56 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
+
+#include "require.h"
+#include "teleop/core/param_fields.h"
 
 namespace teleop::estimated_bound {
 
 namespace {
 constexpr int kBisections = 10;
+using Params = PredictiveBound::Params;
 
-void require(bool ok, const char* key, const char* what) {
-  if (!ok) throw ConfigError(std::string("estimated_bound: parameter '") + key + "' " + what);
+ParamFields<Params> fields() {
+  return {
+      field("bound.force", "N", &Params::force, 0.1, 1e4,
+            "Bound on the contact force along the tool axis, transitions included."),
+      field("bound.margin", "N", &Params::margin, 0.0, 1e3,
+            "The predicted peak must stay this far below bound.force."),
+      field("bound.horizon", "s", &Params::horizon_s, 0.01, 2.0,
+            "Prediction horizon of the held-reference test."),
+      field("bound.approach_speed", "m/s", &Params::approach_speed, 1e-4, 10.0,
+            "Reference speed into the surface at the estimated surface."),
+      field("bound.approach_time", "s", &Params::approach_time, 1e-3, 10.0,
+            "Away from it the reference may go faster by distance / approach_time."),
+      field("bound.unknown_speed", "m/s", &Params::unknown_speed, 1e-4, 10.0,
+            "Reference speed along the tool axis before the first contact."),
+      field("bound.retract_speed", "m/s", &Params::retract_speed, 1e-4, 10.0,
+            "Fastest back-off of the reference when holding it became unsafe."),
+      field("bound.fallback_margin", "m", &Params::fallback_margin, 0.0, 0.1,
+            "While the estimate is not confident, the surface is assumed this much closer "
+            "(and as stiff as estimator.stiffness_max)."),
+      field("bound.confidence", "", &Params::confidence, 0.0, 1.0,
+            "Estimator confidence from which the estimate replaces the fallback."),
+      field("bound.contact_damping", "N s/m", &Params::contact_damping, 0.0, 1e6,
+            "Admittance damping along the tool axis near and in contact (variable "
+            "admittance; zeta ~0.7 with M_d 2 kg, K_P 2500 N/m on a 2e4 N/m board)."),
+      field("bound.damping_distance", "m", &Params::damping_distance, 0.0, 1.0,
+            "The contact damping applies within this distance of the estimated surface."),
+      field("bound.anchor_time", "s", &Params::anchor_time, 1e-3, 1.0,
+            "Time constant of the low-passed measured force the prediction starts from "
+            "in contact when it is above the estimate's."),
+      field("bound.anchor_force", "N", &Params::anchor_force, 0.0, 1e4,
+            "The measured force anchors the prediction from this force on (below it the "
+            "F/T's inertial and stick-slip part is as large as the contact force)."),
+  };
 }
 }  // namespace
 
-ParamTable PredictiveBound::param_table() {
-  return {
-      scalar_param("bound.force", "N", 12.0, 0.1, 1e4,
-                   "Bound on the contact force along the tool axis, transitions included."),
-      scalar_param("bound.margin", "N", 1.0, 0.0, 1e3,
-                   "The predicted peak must stay this far below bound.force."),
-      scalar_param("bound.horizon", "s", 0.25, 0.01, 2.0,
-                   "Prediction horizon of the held-reference test."),
-      scalar_param("bound.approach_speed", "m/s", 0.02, 1e-4, 10.0,
-                   "Reference speed into the surface at the estimated surface."),
-      scalar_param("bound.approach_time", "s", 0.05, 1e-3, 10.0,
-                   "Away from it the reference may go faster by distance / approach_time."),
-      scalar_param("bound.unknown_speed", "m/s", 0.05, 1e-4, 10.0,
-                   "Reference speed along the tool axis before the first contact."),
-      scalar_param("bound.retract_speed", "m/s", 0.1, 1e-4, 10.0,
-                   "Fastest back-off of the reference when holding it became unsafe."),
-      scalar_param("bound.fallback_margin", "m", 1e-3, 0.0, 0.1,
-                   "While the estimate is not confident, the surface is assumed this much closer "
-                   "(and as stiff as estimator.stiffness_max)."),
-      scalar_param("bound.confidence", "", 0.5, 0.0, 1.0,
-                   "Estimator confidence from which the estimate replaces the fallback."),
-      scalar_param("bound.contact_damping", "N s/m", 300.0, 0.0, 1e6,
-                   "Admittance damping along the tool axis near and in contact (variable "
-                   "admittance; zeta ~0.7 with M_d 2 kg, K_P 2500 N/m on a 2e4 N/m board)."),
-      scalar_param("bound.damping_distance", "m", 2e-3, 0.0, 1.0,
-                   "The contact damping applies within this distance of the estimated surface."),
-      scalar_param("bound.anchor_time", "s", 0.02, 1e-3, 1.0,
-                   "Time constant of the low-passed measured force the prediction starts from "
-                   "in contact when it is above the estimate's."),
-      scalar_param("bound.anchor_force", "N", 5.0, 0.0, 1e4,
-                   "The measured force anchors the prediction from this force on (below it the "
-                   "F/T's inertial and stick-slip part is as large as the contact force)."),
-  };
-}
+ParamTable PredictiveBound::param_table() { return teleop::param_table(fields()); }
 
 PredictiveBound::Params PredictiveBound::params_from(const ParamValues& v) {
-  Params p;
-  p.force = v.scalar("bound.force");
-  p.margin = v.scalar("bound.margin");
-  p.horizon_s = v.scalar("bound.horizon");
-  p.approach_speed = v.scalar("bound.approach_speed");
-  p.approach_time = v.scalar("bound.approach_time");
-  p.unknown_speed = v.scalar("bound.unknown_speed");
-  p.retract_speed = v.scalar("bound.retract_speed");
-  p.fallback_margin = v.scalar("bound.fallback_margin");
-  p.confidence = v.scalar("bound.confidence");
-  p.anchor_time = v.scalar("bound.anchor_time");
-  p.anchor_force = v.scalar("bound.anchor_force");
+  Params p = stored_params(fields(), v);
   p.tracking = TrackingModel::params_from(v);
   return p;
 }

@@ -4,59 +4,50 @@
 #include <algorithm>
 #include <cmath>
 
+#include "require.h"
+#include "teleop/core/param_fields.h"
+
 namespace teleop::estimated_bound {
 
 namespace {
 // The fit works in millimetres (k in N/mm): theta's entries are then all O(10) and the normal
 // matrix is well conditioned.
 constexpr double kUnit = 1e-3;
+using Params = SurfaceEstimator::Params;
 
-void require(bool ok, const char* key, const char* what) {
-  if (!ok) throw ConfigError(std::string("estimated_bound: parameter '") + key + "' " + what);
+ParamFields<Params> fields() {
+  return {
+      field("estimator.forgetting", "", &Params::forgetting, 0.9, 1.0,
+            "Forgetting factor of the least-squares fit per contact sample (memory "
+            "1 / (1 - lambda) samples)."),
+      field("estimator.stiffness_prior", "N/m", &Params::stiffness_prior, 1.0, 1e8,
+            "Prior mean of the environment stiffness K_e."),
+      field("estimator.stiffness_prior_std", "N/m", &Params::stiffness_prior_std, 1.0, 1e8,
+            "Prior standard deviation of K_e."),
+      field("estimator.slope_prior_std", "", &Params::slope_prior_std, 1e-6, 10.0,
+            "Prior standard deviation of the surface slope (tan of its tilt)."),
+      field("estimator.offset_prior_std", "m", &Params::offset_prior_std, 1e-6, 1.0,
+            "Prior standard deviation of the rest position around the first contact's "
+            "guess."),
+      field("estimator.noise_std", "N", &Params::noise_std, 1e-6, 100.0,
+            "Force model error per sample (sensor noise, friction, dynamics)."),
+      field("estimator.contact_force", "N", &Params::contact_force, 0.0, 1e3,
+            "Samples pressing harder than this update the fit."),
+      field("estimator.confidence_std", "m", &Params::confidence_std, 1e-7, 1.0,
+            "Rest-position standard deviation at which the confidence is 0.5."),
+      field("estimator.stiffness_min", "N/m", &Params::stiffness_min, 1.0, 1e8,
+            "Softest plausible environment (the estimate is clamped to it)."),
+      field("estimator.stiffness_max", "N/m", &Params::stiffness_max, 1.0, 1e9,
+            "Stiffest plausible environment (the estimate is clamped to it; the "
+            "conservative fallback assumes it)."),
+  };
 }
 }  // namespace
 
-ParamTable SurfaceEstimator::param_table() {
-  return {
-      scalar_param("estimator.forgetting", "", 0.998, 0.9, 1.0,
-                   "Forgetting factor of the least-squares fit per contact sample (memory "
-                   "1 / (1 - lambda) samples)."),
-      scalar_param("estimator.stiffness_prior", "N/m", 2e4, 1.0, 1e8,
-                   "Prior mean of the environment stiffness K_e."),
-      scalar_param("estimator.stiffness_prior_std", "N/m", 2e4, 1.0, 1e8,
-                   "Prior standard deviation of K_e."),
-      scalar_param("estimator.slope_prior_std", "", 0.3, 1e-6, 10.0,
-                   "Prior standard deviation of the surface slope (tan of its tilt)."),
-      scalar_param("estimator.offset_prior_std", "m", 2e-3, 1e-6, 1.0,
-                   "Prior standard deviation of the rest position around the first contact's "
-                   "guess."),
-      scalar_param("estimator.noise_std", "N", 0.5, 1e-6, 100.0,
-                   "Force model error per sample (sensor noise, friction, dynamics)."),
-      scalar_param("estimator.contact_force", "N", 1.0, 0.0, 1e3,
-                   "Samples pressing harder than this update the fit."),
-      scalar_param("estimator.confidence_std", "m", 0.5e-3, 1e-7, 1.0,
-                   "Rest-position standard deviation at which the confidence is 0.5."),
-      scalar_param("estimator.stiffness_min", "N/m", 2e3, 1.0, 1e8,
-                   "Softest plausible environment (the estimate is clamped to it)."),
-      scalar_param("estimator.stiffness_max", "N/m", 2e5, 1.0, 1e9,
-                   "Stiffest plausible environment (the estimate is clamped to it; the "
-                   "conservative fallback assumes it)."),
-  };
-}
+ParamTable SurfaceEstimator::param_table() { return teleop::param_table(fields()); }
 
 SurfaceEstimator::Params SurfaceEstimator::params_from(const ParamValues& v) {
-  Params p;
-  p.forgetting = v.scalar("estimator.forgetting");
-  p.stiffness_prior = v.scalar("estimator.stiffness_prior");
-  p.stiffness_prior_std = v.scalar("estimator.stiffness_prior_std");
-  p.slope_prior_std = v.scalar("estimator.slope_prior_std");
-  p.offset_prior_std = v.scalar("estimator.offset_prior_std");
-  p.noise_std = v.scalar("estimator.noise_std");
-  p.contact_force = v.scalar("estimator.contact_force");
-  p.confidence_std = v.scalar("estimator.confidence_std");
-  p.stiffness_min = v.scalar("estimator.stiffness_min");
-  p.stiffness_max = v.scalar("estimator.stiffness_max");
-  return p;
+  return stored_params(fields(), v);
 }
 
 SurfaceEstimator::SurfaceEstimator(const Params& p) : params_(p) {

@@ -2,37 +2,34 @@
 
 #include <algorithm>
 #include <cmath>
-#include <string>
+
+#include "require.h"
+#include "teleop/core/param_fields.h"
 
 namespace teleop::estimated_bound {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
+using Params = TrackingModel::Params;
 
-void require(bool ok, const char* key, const char* what) {
-  if (!ok) throw ConfigError(std::string("estimated_bound: parameter '") + key + "' " + what);
+ParamFields<Params> fields() {
+  return {
+      field("tracking.bandwidth", "Hz", &Params::bandwidth_hz, 0.0, 1e3,
+            "Natural frequency of the arm's position servo in the prediction (0: ideal "
+            "tracking; the Simbody arm's joint servo: 30 Hz)."),
+      field("tracking.damping_ratio", "", &Params::damping_ratio, 0.05, 10.0,
+            "Damping ratio of the arm's position servo (the Simbody arm's: 1)."),
+      field("tracking.compliance", "m/N", &Params::compliance, 0.0, 1e-2,
+            "Tip deflection behind the command per newton of contact force (1 / (apparent "
+            "mass x bandwidth^2)); needs tracking.bandwidth > 0."),
+  };
 }
 }  // namespace
 
-ParamTable TrackingModel::param_table() {
-  return {
-      scalar_param("tracking.bandwidth", "Hz", 0.0, 0.0, 1e3,
-                   "Natural frequency of the arm's position servo in the prediction (0: ideal "
-                   "tracking; the Simbody arm's joint servo: 30 Hz)."),
-      scalar_param("tracking.damping_ratio", "", 1.0, 0.05, 10.0,
-                   "Damping ratio of the arm's position servo (the Simbody arm's: 1)."),
-      scalar_param("tracking.compliance", "m/N", 0.0, 0.0, 1e-2,
-                   "Tip deflection behind the command per newton of contact force (1 / (apparent "
-                   "mass x bandwidth^2)); needs tracking.bandwidth > 0."),
-  };
-}
+ParamTable TrackingModel::param_table() { return teleop::param_table(fields()); }
 
 TrackingModel::Params TrackingModel::params_from(const ParamValues& v) {
-  Params p;
-  p.bandwidth_hz = v.scalar("tracking.bandwidth");
-  p.damping_ratio = v.scalar("tracking.damping_ratio");
-  p.compliance = v.scalar("tracking.compliance");
-  return p;
+  return stored_params(fields(), v);
 }
 
 TrackingModel::TrackingModel(const Params& p) : params_(p), w_(2.0 * kPi * p.bandwidth_hz) {

@@ -209,14 +209,21 @@ void store_params(const ParamFields<P>& fields, const ParamValues& resolved, P& 
   }
 }
 
+/// The values of every field from `resolved` (complete and checked), stored into a copy of
+/// `init` (store_params() returning the result).
+template <class P>
+P stored_params(const ParamFields<P>& fields, const ParamValues& resolved, P init = P{}) {
+  store_params(fields, resolved, init);
+  return init;
+}
+
 /// resolve_params(block, param_table(fields), values) (unknown keys, ranges, choices; missing
 /// keys take their defaults; throws ConfigError "<block>: parameter '<key>': <reason>"), then
 /// the values stored into a copy of `init`.
 template <class P>
 P read_params(const std::string& block, const ParamFields<P>& fields, const ParamValues& values,
               P init = P{}) {
-  store_params(fields, resolve_params(block, param_table(fields), values), init);
-  return init;
+  return stored_params(fields, resolve_params(block, param_table(fields), values), std::move(init));
 }
 
 /// Checks the members of `p` that have a field against their spec, for a constructor taking a

@@ -42,12 +42,14 @@ class PredictiveBound {
     double retract_speed = 0.1;       ///< fastest back-off when the hold became unsafe (m/s)
     double fallback_margin = 1e-3;    ///< surface moved closer while not confident (m)
     double confidence = 0.5;          ///< estimator confidence needed to use the estimate
+    double contact_damping = 300.0;   ///< K_D near and in contact (the prediction's damping)
+    double damping_distance = 2e-3;   ///< contact damping within this of the surface (m)
     double anchor_time = 0.02;        ///< time constant of the measured force anchor (s)
     double anchor_force = 5.0;        ///< the anchor acts from this measured force on (N)
     TrackingModel::Params tracking;   ///< the arm's tracking (tracking.*)
     double fallback_stiffness = 2e5;  ///< k assumed while not confident (estimator.stiffness_max)
     double mass = 2.0;                ///< admittance M_d along the axis (kg)
-    double damping = 99.0;            ///< K_D (N s/m)
+    double damping = 99.0;            ///< K_D of the prediction (N s/m; contact_damping)
     double stiffness = 2500.0;        ///< K_P (N/m)
     double dt = 1e-3;                 ///< control period (s)
   };
