@@ -1,32 +1,7 @@
 # Multi-step batch-mode checks, one per MODE (see tests/headless/batch/CMakeLists.txt):
 #   cmake -DEXE=teleop-console -DOUT=<scratch dir> -DSCN=<resources/scenarios> -DMODE=<name>
 #         -P check_batch.cmake
-file(REMOVE_RECURSE ${OUT})
-file(MAKE_DIRECTORY ${OUT})
-get_filename_component(here ${CMAKE_CURRENT_LIST_FILE} DIRECTORY)
-set(ENV{TELEOP_REPORT_TOOL} ${here}/fake_report.sh)  # never the real (slow) report here
-
-# run(<expected exit> <output var> args...): runs teleop-console, checks the exit code.
-function(run expect var)
-  execute_process(COMMAND ${EXE} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
-  if(NOT rc STREQUAL "${expect}")
-    message(FATAL_ERROR "teleop-console ${ARGN}\nexit code ${rc}, expected ${expect}\n${o}${e}")
-  endif()
-  set(${var} "${o}${e}" PARENT_SCOPE)
-endfunction()
-
-function(same a b)
-  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${a} ${b} RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${a} and ${b} differ")
-  endif()
-endfunction()
-
-function(expect_match text regex)
-  if(NOT "${text}" MATCHES "${regex}")
-    message(FATAL_ERROR "output does not match '${regex}':\n${text}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/batch_checks.cmake)  # ${OUT}, fake report, run() ...
 
 set(batch --headless --batch --duration 2 --set remote.sensor.noise_std=0.1)
 set(two --scenarios ideal-wall-demo,freehand --trials 3)

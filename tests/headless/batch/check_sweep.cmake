@@ -1,29 +1,7 @@
 # Sweep and Slurm-script checks of batch mode (issue 23), one per MODE (tests/headless/batch/CMakeLists.txt):
 #   cmake -DEXE=teleop-console -DOUT=<scratch dir> -DMODE=<name> [-DREPORT=teleop-report]
 #         -P check_sweep.cmake
-file(REMOVE_RECURSE ${OUT})
-file(MAKE_DIRECTORY ${OUT})
-get_filename_component(here ${CMAKE_CURRENT_LIST_FILE} DIRECTORY)
-set(ENV{TELEOP_REPORT_TOOL} ${here}/fake_report.sh)
-
-function(run expect var)
-  execute_process(COMMAND ${EXE} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE o ERROR_VARIABLE e)
-  if(NOT rc STREQUAL "${expect}")
-    message(FATAL_ERROR "teleop-console ${ARGN}\nexit code ${rc}, expected ${expect}\n${o}${e}")
-  endif()
-  set(${var} "${o}${e}" PARENT_SCOPE)
-endfunction()
-function(same a b)
-  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files ${a} ${b} RESULT_VARIABLE rc)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "${a} and ${b} differ")
-  endif()
-endfunction()
-function(expect_match text regex)
-  if(NOT "${text}" MATCHES "${regex}")
-    message(FATAL_ERROR "output does not match '${regex}':\n${text}")
-  endif()
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/batch_checks.cmake)  # ${OUT}, fake report, run() ...
 
 set(batch --headless --batch --duration 1 --scenarios freehand,ideal-wall-demo --trials 2)
 # Two keys, one a vector: 2 x 2 points, the last key varying fastest.
