@@ -7,6 +7,7 @@
 #include "alloc_guard.h"
 #include "builtin_registry.h"
 #include "press_rig.h"
+#include "session_run.h"
 
 namespace teleop {
 namespace {
@@ -32,11 +33,7 @@ RunResult run(const std::string& yaml, test::StylusScript script,
   const Scenario sc = load_scenario_text(yaml, "press.yaml", "/", sets, reg);
   Session s(sc, reg);
   RunResult r;
-  TickRecord rec;
-  while (!s.finished()) {
-    s.tick(rec);
-    r.records.push_back(rec);
-  }
+  r.records = test::tick_to_end(s);
   r.outcome = s.outcome();
   r.metrics = s.metrics().summary();
   return r;

@@ -19,6 +19,7 @@
 #                  byte flipped (tampered): nothing reaches the remote's application, run clean.
 #   dds_security.sh BIN_DIR SCENARIO WORK_DIR MODE
 set -euo pipefail
+source "${BASH_SOURCE[0]%/*}/logged_run.sh"  # logged_run
 bin=$1 scenario=$2 work=$3 mode=$4
 rm -rf "$work" && mkdir -p "$work"
 domain=$(( ($$ % 200) + 20 ))
@@ -48,12 +49,9 @@ stop_remote() {
 }
 master() {  # OUT_NAME DURATION [extra args]; exit code in $master_rc
   local out=$1 dur=$2; shift 2
-  set +e
-  "$bin/teleop-console" --headless --scenario "$scenario" "${sets[@]}" "$@" --duration "$dur" \
-    --out "$work/$out" > "$work/$out.out" 2>&1
-  master_rc=$?
-  set -e
-  cat "$work/$out.out"
+  logged_run "$work/$out.out" "$bin/teleop-console" --headless --scenario "$scenario" "${sets[@]}" \
+    "$@" --duration "$dur" --out "$work/$out"
+  master_rc=$rc
 }
 check_clean_master() {  # OUT_NAME ROWS: exit 0, complete log, no loss, no outage events
   [ "$master_rc" -eq 0 ] || fail "$1: exit code $master_rc"
@@ -209,13 +207,9 @@ secure)
   "$bin/teleop-console" keystore add-identity master --keystore "$other" > /dev/null
   "$bin/teleop-console" keystore check remote --keystore "$ks" --domain $domain
   # A remote whose keystore is missing refuses to start, naming it.
-  set +e
-  "$bin/teleop-remote" --scenario "$scenario" "${sets[@]}" --seconds 5 \
-    --set transport.dds.security.keystore="$work/nowhere" --set transport.dds.security.identity=remote \
-    > "$work/missing.out" 2>&1
-  rc=$?
-  set -e
-  cat "$work/missing.out"
+  logged_run "$work/missing.out" "$bin/teleop-remote" --scenario "$scenario" "${sets[@]}" \
+    --seconds 5 --set transport.dds.security.keystore="$work/nowhere" \
+    --set transport.dds.security.identity=remote
   [ $rc -eq 2 ] || fail "a missing keystore: exit code $rc"
   grep -q "transport.dds.security.*nowhere: no such keystore directory" "$work/missing.out" ||
     fail "the error does not name the keystore"

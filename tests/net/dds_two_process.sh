@@ -11,6 +11,7 @@
 # boundary both ways and both observers stay passive.
 #   dds_two_process.sh BIN_DIR SCENARIO WORK_DIR [normal|kill|noremote|restart|passivity]
 set -euo pipefail
+source "${BASH_SOURCE[0]%/*}/logged_run.sh"  # logged_run
 bin=$1 scenario=$2 work=$3 mode=${4:-normal}
 extra=()
 if [ "$mode" = passivity ]; then
@@ -35,12 +36,8 @@ fail() {
 }
 
 if [ "$mode" = noremote ]; then
-  set +e
-  "$bin/teleop-console" --headless --scenario "$scenario" "${sets[@]}" --duration 1 \
-    --set transport.dds.connect_timeout=1 --out "$work/master" > "$work/master.out" 2>&1
-  rc=$?
-  set -e
-  cat "$work/master.out"
+  logged_run "$work/master.out" "$bin/teleop-console" --headless --scenario "$scenario" \
+    "${sets[@]}" --duration 1 --set transport.dds.connect_timeout=1 --out "$work/master"
   [ $rc -eq 2 ] || fail "exit code $rc, expected 2"
   grep -q "no remote answered on rt/$ns/feedback (domain $domain)" "$work/master.out" ||
     fail "the error does not name the topic and domain"

@@ -4,7 +4,6 @@
 
 #include <gtest/gtest.h>
 
-#include "alloc_guard.h"
 #include "net_test_util.h"
 
 namespace teleop {
@@ -109,11 +108,7 @@ TEST(LocalLink, TickNeverAllocatesThroughAnEmulatedChannel) {
                                           "transport.loss=0.1", "transport.burst.enter=0.02"},
                                          reg);
   Session s(sc, reg);
-  TickRecord rec;
-  for (int i = 0; i < 200; ++i) s.tick(rec);  // warm-up
-  test::AllocGuard guard;
-  while (!s.finished()) s.tick(rec);
-  EXPECT_EQ(guard.count(), 0u);
+  EXPECT_EQ(test::allocations_after_warm_up(s), 0u);
 }
 
 TEST(LocalLink, ScenarioErrorsNameTheTransportKey) {

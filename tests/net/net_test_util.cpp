@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include "alloc_guard.h"
+#include "session_run.h"
+
 namespace teleop::test {
 
 namespace {
@@ -43,15 +46,19 @@ NetRun run_yaml(const std::string& yaml, const BlockRegistry& reg,
   const Scenario sc = load_scenario_text(yaml, "net.yaml", "/", sets, reg);
   Session s(sc, reg);
   NetRun r;
-  TickRecord rec;
-  while (!s.finished()) {
-    s.tick(rec);
-    r.records.push_back(rec);
-  }
+  r.records = tick_to_end(s);
   for (int i = 0; i < s.event_count(); ++i) r.events.push_back(s.event(i));
   r.outcome = s.outcome();
   r.stats = s.link().stats();
   return r;
+}
+
+std::size_t allocations_after_warm_up(Session& s) {
+  TickRecord rec;
+  for (int i = 0; i < 200; ++i) s.tick(rec);
+  AllocGuard guard;
+  while (!s.finished()) s.tick(rec);
+  return guard.count();
 }
 
 std::vector<std::int64_t> event_ticks(const NetRun& r, std::uint32_t kind) {

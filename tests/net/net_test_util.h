@@ -1,5 +1,6 @@
 #pragma once
-// Helpers of the link tests: a clutched scripted device and a run-to-the-end helper.
+// Helpers of the link tests: a clutched scripted device and run-to-the-end helpers.
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <vector>
@@ -27,6 +28,9 @@ struct NetRun {
 /// Loads `yaml` with `sets` and runs it to the end.
 NetRun run_yaml(const std::string& yaml, const BlockRegistry& reg,
                 const std::vector<std::string>& sets = {});
+
+/// Ticks `s` 200 times (warm-up), then to its end under an AllocGuard: the allocations counted.
+std::size_t allocations_after_warm_up(Session& s);
 
 /// Ticks of the events of `kind`.
 std::vector<std::int64_t> event_ticks(const NetRun& r, std::uint32_t kind);

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <cstring>
 
-#include "alloc_guard.h"
 #include "net_test_util.h"
 #include "teleop/core/passivity.h"
 #include "teleop/engine/channel.h"
@@ -131,11 +130,7 @@ TEST(PassivityLink, TickNeverAllocatesWithTdpaThroughAnEmulatedChannel) {
       kPressYaml, "net.yaml", "/",
       with(kDelayedLossy, {"transport.jitter_ms=10", "passivity.mode=tdpa"}), reg);
   Session s(sc, reg);
-  TickRecord rec;
-  for (int i = 0; i < 200; ++i) s.tick(rec);  // warm-up
-  test::AllocGuard guard;
-  while (!s.finished()) s.tick(rec);
-  EXPECT_EQ(guard.count(), 0u);
+  EXPECT_EQ(test::allocations_after_warm_up(s), 0u);
   EXPECT_EQ(s.link_bad_packets(), 0);
   EXPECT_GT(s.passivity_state().e_in, 0.0);
 }

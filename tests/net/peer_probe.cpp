@@ -17,7 +17,7 @@
 #include <deque>
 #include <string>
 
-#include "dds_common.h"
+#include "dds_tool_args.h"
 #include "teleop/core/clock.h"
 
 using namespace teleop;
@@ -29,16 +29,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string mode = argv[1];
-  ParamValues t = ParamValues::defaults(transport_param_table());
-  ParamValue v = t.get("dds.domain");
-  v.numbers = {std::atof(argv[2])};
-  t.set("dds.domain", v);
-  t.set_text("dds.namespace", argv[3]);
+  const bool secure = argc == 7;
+  const ParamValues t =
+      dds_tool_transport(argv[2], argv[3], secure ? argv[5] : nullptr, secure ? argv[6] : nullptr);
   const double seconds = std::atof(argv[4]);
-  if (argc == 7) {
-    t.set_text("dds.security.keystore", argv[5]);
-    t.set_text("dds.security.identity", argv[6]);
-  }
   try {
     DdsParticipant dds(t);
     std::printf("probe: %s\n", dds.security_summary().c_str());

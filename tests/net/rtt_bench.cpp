@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "dds_common.h"
+#include "dds_tool_args.h"
 #include "teleop/core/clock.h"
 
 using namespace teleop;
@@ -34,17 +34,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::string role = argv[1];
-  ParamValues t = ParamValues::defaults(transport_param_table());
-  ParamValue v = t.get("dds.domain");
-  v.numbers = {std::atof(argv[2])};
-  t.set("dds.domain", v);
-  t.set_text("dds.namespace", argv[3]);
-  const double seconds = std::atof(argv[4]);
   const bool echo = role == "echo";
-  if (argc == 6) {
-    t.set_text("dds.security.keystore", argv[5]);
-    t.set_text("dds.security.identity", echo ? "remote" : "master");
-  }
+  const ParamValues t = dds_tool_transport(argv[2], argv[3], argc == 6 ? argv[5] : nullptr,
+                                           echo ? "remote" : "master");
+  const double seconds = std::atof(argv[4]);
   DdsParticipant dds(t);
   if (!echo) std::printf("%s\n", dds.security_summary().c_str());
   const dds_entity_t w = dds.writer(echo ? dds.feedback : dds.command);

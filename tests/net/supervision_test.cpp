@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "net_test_util.h"
+#include "session_run.h"
 #include "teleop/engine/local_link.h"
 
 namespace teleop {
@@ -143,12 +144,7 @@ TEST(LinkSupervision, NonFiniteRemotePacketIsDroppedAndCounted) {
   add_outage(reg);
   const Scenario sc = load_scenario_text(kClutchedYaml, "n.yaml", "/", {}, reg);
   Session s(sc, reg);
-  std::vector<TickRecord> recs;
-  TickRecord rec;
-  while (!s.finished()) {
-    s.tick(rec);
-    recs.push_back(rec);
-  }
+  const std::vector<TickRecord> recs = test::tick_to_end(s);
   EXPECT_EQ(s.link_bad_packets(), 1);
   EXPECT_TRUE(recs[1000].events & kEventLinkBadPacket);
   EXPECT_EQ(recs[1000].p_ee, recs[999].p_ee);  // the master kept the last good sample

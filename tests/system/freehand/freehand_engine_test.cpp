@@ -8,6 +8,7 @@
 
 #include "alloc_guard.h"
 #include "freehand_registry.h"
+#include "session_run.h"
 #include "teleop/engine/session.h"
 #include "teleop/operator/freehand.h"
 #include "teleop/operator/simulated_operator.h"
@@ -33,13 +34,11 @@ EngineRun run_engine(std::uint64_t seed, std::vector<std::string> sets = {}) {
   const Scenario sc = load_scenario(kScenario, sets, reg);
   Session s(sc, reg);
   EngineRun r;
-  TickRecord rec;
-  while (!s.finished()) {
-    s.tick(rec);
+  test::tick_to_end(s, [&](const TickRecord& rec) {
     r.min_f_ee_z = std::fmin(r.min_f_ee_z, rec.f_ee[2]);
     r.max_f_ee_z = std::fmax(r.max_f_ee_z, rec.f_ee[2]);
     r.any_saturated = r.any_saturated || rec.sat[0] || rec.sat[1] || rec.sat[2];
-  }
+  });
   r.m = s.metrics().summary();
   r.outcome = s.outcome();
   return r;

@@ -3,6 +3,7 @@
 #include <cstring>
 
 #include "builtin_registry.h"
+#include "session_run.h"
 #include "teleop/engine/session.h"
 #include "teleop/remote_simbody_arm/remote_simbody_arm.h"
 
@@ -27,11 +28,7 @@ Result run(test::StylusScript script, std::vector<std::string> sets) {
   const Scenario sc = load_scenario(kDemo, sets, reg);
   Session s(sc, reg);
   Result r;
-  TickRecord rec;
-  while (!s.finished()) {
-    s.tick(rec);
-    r.records.push_back(rec);
-  }
+  r.records = test::tick_to_end(s);
   r.outcome = s.outcome();
   r.metrics = s.metrics().summary();
   for (int i = 0; i < s.event_count(); ++i) r.events_safety += s.event(i).kind == kEventSafetyStop;
