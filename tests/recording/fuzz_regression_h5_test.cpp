@@ -19,17 +19,20 @@ std::string temp_path() {
       .string();
 }
 
+// fuzz_replay_h5's property on the bytes of `input`: "" when it holds, else what failed.
+std::string check_file(const fs::path& input) {
+  std::ifstream in(input, std::ios::binary);
+  const std::string bytes{std::istreambuf_iterator<char>(in), {}};
+  return fuzz::check_replay_h5_input(reinterpret_cast<const std::uint8_t*>(bytes.data()),
+                                     bytes.size(), temp_path());
+}
+
 TEST(FuzzRegressions, ReplayH5) {
   const fs::path dir = fs::path(TELEOP_SOURCE_DIR) / "tests/fuzz/regressions/replay_h5";
   int n = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     if (!e.is_regular_file() || e.path().filename() == "README.md") continue;
-    std::ifstream in(e.path(), std::ios::binary);
-    const std::string bytes{std::istreambuf_iterator<char>(in), {}};
-    EXPECT_EQ(fuzz::check_replay_h5_input(reinterpret_cast<const std::uint8_t*>(bytes.data()),
-                                          bytes.size(), temp_path()),
-              "")
-        << e.path();
+    EXPECT_EQ(check_file(e.path()), "") << e.path();
     ++n;
   }
   EXPECT_GT(n, 0);
@@ -38,12 +41,7 @@ TEST(FuzzRegressions, ReplayH5) {
 TEST(FuzzRegressions, ReplayH5SeedCorpusHoldsTheProperty) {
   const fs::path dir = fs::path(TELEOP_SOURCE_DIR) / "tests/fuzz/corpus/replay_h5";
   for (const auto& e : fs::directory_iterator(dir)) {
-    std::ifstream in(e.path(), std::ios::binary);
-    const std::string bytes{std::istreambuf_iterator<char>(in), {}};
-    EXPECT_EQ(fuzz::check_replay_h5_input(reinterpret_cast<const std::uint8_t*>(bytes.data()),
-                                          bytes.size(), temp_path()),
-              "")
-        << e.path();
+    EXPECT_EQ(check_file(e.path()), "") << e.path();
   }
 }
 

@@ -28,11 +28,8 @@ namespace teleop::sim {
 namespace {
 
 TEST(Allocation, OnlySimbodyAllocatesPerTick) {
-  ArmScene scene(test::default_config());
-  RemoteState s0, s;
-  scene.initial_state(s0);
-  RemoteCommand cmd;
-  cmd.pose = s0.ee;
+  test::StartedScene run(test::default_config());
+  auto& [scene, s0, s, cmd] = run;
   const Vec3 n = scene.config().board.normal;
   long ours = 0, simbody = 0, calc_m = 0;
   const int ticks = 2000;

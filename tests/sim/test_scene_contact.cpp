@@ -27,17 +27,14 @@ TEST(Contact, QuasiStaticPressMatchesSeriesSpring) {
   const double depths[] = {0.005, 0.01, 0.015};  // p_d beyond the board surface
   for (const double depth : depths) {
     SceneConfig c = test::default_config();
-    ArmScene scene(c);
-    RemoteState s0, s;
-    scene.initial_state(s0);
+    test::StartedScene run(c);
+    auto& [scene, s0, s, cmd] = run;
     const Vec3 n = c.board.normal;
     // Tool axis is perpendicular to the board: the tip touches when it reaches the plane.
     const double gap = (s0.ee.p - c.board.point).dot(n);
     const Vec3 p_e = s0.ee.p - gap * n;  // environment rest position
     const Vec3 p_target = p_e - depth * n;
     Admittance adm;
-    RemoteCommand cmd;
-    cmd.pose = s0.ee;
     Vec3 p_d = s0.ee.p;
     double f_sensor = 0.0, f_truth = 0.0;
     int samples = 0;
@@ -70,13 +67,10 @@ TEST(Contact, QuasiStaticPressMatchesSeriesSpring) {
 
 TEST(Contact, TraceFollowsWritingOnTheBoard) {
   SceneConfig c = test::default_config();
-  ArmScene scene(c);
-  RemoteState s0, s;
-  scene.initial_state(s0);
+  test::StartedScene run(c);
+  auto& [scene, s0, s, cmd] = run;
   const Vec3 n = c.board.normal;
   const double gap = (s0.ee.p - c.board.point).dot(n);
-  RemoteCommand cmd;
-  cmd.pose = s0.ee;
   Admittance adm;
   int in_contact = 0;
   double max_off_plane = 0.0;
@@ -106,12 +100,9 @@ TEST(Contact, DeepPushCrushesAWeakChalkAtItsAxialBreakForce) {
   c.chalk.compressive_strength =
       40.0 / (std::numbers::pi * c.chalk.diameter * c.chalk.diameter / 4.0);
   ASSERT_NEAR(c.chalk.axial_break_force(), 40.0, 1e-9);
-  ArmScene scene(c);
-  RemoteState s0, s;
-  scene.initial_state(s0);
+  test::StartedScene run(c);
+  auto& [scene, s0, s, cmd] = run;
   const Vec3 n = c.board.normal;
-  RemoteCommand cmd;
-  cmd.pose = s0.ee;
   bool broken = false;
   double force_at_break = 0.0;
   for (int k = 1; k <= 3000 && !broken; ++k) {
@@ -132,12 +123,9 @@ TEST(Contact, DeepPushCrushesAWeakChalkAtItsAxialBreakForce) {
 // once the friction load at the jaws' lever arm reaches the modulus of rupture.
 TEST(Contact, DefaultChalkSurvivesAxialLoadAndSnapsWhenDraggedHard) {
   const SceneConfig c = test::default_config();
-  ArmScene scene(c);
-  RemoteState s0, s;
-  scene.initial_state(s0);
+  test::StartedScene run(c);
+  auto& [scene, s0, s, cmd] = run;
   const Vec3 n = c.board.normal;
-  RemoteCommand cmd;
-  cmd.pose = s0.ee;
   double peak = 0.0;
   const double gap = (s0.tip_position - c.board.point).dot(n);
   for (int k = 1; k <= 6000; ++k) {  // 9 mm past the surface at 6 mm/s, then hold

@@ -16,11 +16,8 @@ SceneConfig quiet_config() {
 }
 
 TEST(FreeSpace, HoldsStartPoseAgainstGravity) {
-  ArmScene scene(quiet_config());
-  RemoteState s0, s;
-  scene.initial_state(s0);
-  RemoteCommand cmd;
-  cmd.pose = s0.ee;
+  test::StartedScene run(quiet_config());
+  auto& [scene, s0, s, cmd] = run;
   for (int i = 0; i < 1000; ++i) scene.step(cmd, s);
   EXPECT_LT((s.ee.p - s0.ee.p).norm(), 1e-5);
   EXPECT_LT((scene.joint_positions() - scene.config().q0).norm(), 1e-5);
@@ -29,13 +26,10 @@ TEST(FreeSpace, HoldsStartPoseAgainstGravity) {
 }
 
 TEST(FreeSpace, SlowCircleTrackingErrorBelow1mm) {
-  ArmScene scene(quiet_config());
-  RemoteState s0, s;
-  scene.initial_state(s0);
+  test::StartedScene run(quiet_config());
+  auto& [scene, s0, s, cmd] = run;
   const Vec3 centre = s0.ee.p;
   const double r = 0.05, period = 8.0;  // 3.9 cm/s, in the plane parallel to the board
-  RemoteCommand cmd;
-  cmd.pose = s0.ee;
   double max_err = 0.0, sum_err = 0.0;
   int n = 0;
   for (int k = 1; k <= 10000; ++k) {
@@ -67,11 +61,8 @@ TEST(FreeSpace, GravityCompensatedSensorReadsZero) {
     c.board.point = Vec3(50, 0, 0);
     c.tool.mass = 0.6;
     c.tool.com = Vec3(0.01, -0.005, -0.08);
-    ArmScene scene(c);
-    RemoteState s0, s;
-    scene.initial_state(s0);
-    RemoteCommand cmd;
-    cmd.pose = s0.ee;
+    test::StartedScene run(c);
+    auto& [scene, s0, s, cmd] = run;
     double max_f = 0.0, max_t = 0.0, static_f = 0.0, static_t = 0.0, raw = 0.0;
     for (int k = 1; k <= 3000; ++k) {
       const double t = k * 1e-3 - 0.5;

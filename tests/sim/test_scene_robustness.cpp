@@ -13,11 +13,8 @@ namespace {
 
 std::vector<double> run_log(std::uint64_t seed) {
   SceneConfig c = test::default_config(test::default_values(), seed);
-  ArmScene scene(c);
-  RemoteState s0, s;
-  scene.initial_state(s0);
-  RemoteCommand cmd;
-  cmd.pose = s0.ee;
+  test::StartedScene run(c);
+  auto& [scene, s0, s, cmd] = run;
   std::vector<double> log;
   for (int k = 1; k <= 3000; ++k) {
     const double t = k * 1e-3;
@@ -41,11 +38,8 @@ TEST(Robustness, SameSeedGivesByteIdenticalOutputs) {
 }
 
 TEST(Robustness, HoldFreezesTheReference) {
-  ArmScene scene(test::default_config());
-  RemoteState s0, s;
-  scene.initial_state(s0);
-  RemoteCommand cmd;
-  cmd.pose = s0.ee;
+  test::StartedScene run(test::default_config());
+  auto& [scene, s0, s, cmd] = run;
   cmd.pose.p += Vec3(0, 0.05, 0);
   for (int k = 0; k < 200; ++k) scene.step(cmd, s);
   const Vec6 frozen = scene.joint_reference();
@@ -60,11 +54,8 @@ TEST(Robustness, HoldFreezesTheReference) {
 TEST(Robustness, OutOfReachAndSingularCommandsStayFinite) {
   SceneConfig c = test::default_config();
   c.board.point = Vec3(50, 0, 0);
-  ArmScene scene(c);
-  RemoteState s0, s;
-  scene.initial_state(s0);
-  RemoteCommand cmd;
-  cmd.pose = s0.ee;
+  test::StartedScene run(c);
+  auto& [scene, s0, s, cmd] = run;
   // 1) far outside the ~1 m reach; 2) straight above the base (wrist/shoulder singular);
   // 3) through the base axis; 4) a flipped orientation.
   const Vec3 targets[] = {Vec3(3.0, 0.0, 0.5), Vec3(0.0, -0.13, 1.2), Vec3(0.0, 0.0, 0.4),
@@ -91,11 +82,8 @@ TEST(Robustness, OutOfReachAndSingularCommandsStayFinite) {
 }
 
 TEST(Robustness, NonFiniteCommandIsRejected) {
-  ArmScene scene(test::default_config());
-  RemoteState s0, s;
-  scene.initial_state(s0);
-  RemoteCommand cmd;
-  cmd.pose = s0.ee;
+  test::StartedScene run(test::default_config());
+  auto& [scene, s0, s, cmd] = run;
   cmd.pose.p.x() = std::numeric_limits<double>::quiet_NaN();
   scene.step(cmd, s);
   EXPECT_TRUE(s.events & kEventNonFinite);
@@ -113,11 +101,8 @@ TEST(Robustness, RungeKuttaMersonAgreesWithSemiExplicitEuler) {
     c.sensor.noise_std = 0;
     c.integrator = m == 0 ? IntegratorKind::kSemiExplicitEuler : IntegratorKind::kRungeKuttaMerson;
     c.accuracy = 1e-4;
-    ArmScene scene(c);
-    RemoteState s0, s;
-    scene.initial_state(s0);
-    RemoteCommand cmd;
-    cmd.pose = s0.ee;
+    test::StartedScene run(c);
+    auto& [scene, s0, s, cmd] = run;
     for (int k = 1; k <= 2000; ++k) {
       cmd.pose.p = s0.ee.p + std::min(1.0, k / 1000.0) * Vec3(0.0245, 0.01, 0.0);
       scene.step(cmd, s);

@@ -6,6 +6,7 @@
 #include <functional>
 #include <thread>
 
+#include "adapter_test.h"
 #include "alloc_guard.h"
 #include "fake_dhd_control.h"
 #include "manual_clock.h"
@@ -14,38 +15,19 @@
 namespace teleop {
 namespace {
 
-class Dhd : public ::testing::Test {
- protected:
-  void SetUp() override { fake_dhd::reset(); }
-  void TearDown() override { fake_dhd::reset(); }
-
-  /// A device whose servo cycles the test runs (manual clock).
-  std::unique_ptr<Device> open(ParamValues v = {}) {
+struct DhdSdk {
+  static void reset() { fake_dhd::reset(); }
+  static std::unique_ptr<Device> open(ParamValues v) {
     dhd::Hooks hooks;
     hooks.clock = &test::manual_now;
     hooks.manual_servo = true;
     return dhd::create_device(v, BlockContext{}, hooks);
   }
-  DeviceSample cycle_and_read(Device& d, std::int64_t k = 0) {
-    EXPECT_TRUE(dhd::run_servo_cycles(d, 1));
-    DeviceSample s;
-    d.read(k, s);
-    return s;
-  }
-  static Vec3 fake_force() {
-    const auto f = fake_dhd::observed().force;
-    return Vec3(f[0], f[1], f[2]);
-  }
+  static void cycle(Device& d) { EXPECT_TRUE(dhd::run_servo_cycles(d, 1)); }
+  static fake_dhd::Observed observed() { return fake_dhd::observed(); }
 };
-
-std::string config_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using Dhd = test::AdapterTest<DhdSdk>;
+using test::config_error;
 
 TEST_F(Dhd, OpensEnablesForcesAndUsesTheDatasheetLimitWhenTheSdkHasNone) {
   {

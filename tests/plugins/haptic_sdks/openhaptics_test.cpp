@@ -5,6 +5,7 @@
 #include <cmath>
 #include <thread>
 
+#include "adapter_test.h"
 #include "alloc_guard.h"
 #include "fake_hd_control.h"
 #include "manual_clock.h"
@@ -15,40 +16,21 @@ namespace {
 
 using openhaptics::create_device;
 
-class OpenHaptics : public ::testing::Test {
- protected:
-  void SetUp() override {
+struct OpenHapticsSdk {
+  static void reset() {
     fake_hd::reset();
     fake_hd::edit([](fake_hd::Script& s) { s.manual = true; });
   }
-  void TearDown() override { fake_hd::reset(); }
-
-  std::unique_ptr<Device> open(ParamValues v = {}) {
+  static std::unique_ptr<Device> open(ParamValues v) {
     openhaptics::Hooks hooks;
     hooks.clock = &test::manual_now;
     return create_device(v, BlockContext{}, hooks);
   }
-  /// One servo cycle, then one tick's read.
-  DeviceSample cycle_and_read(Device& d, std::int64_t k = 0) {
-    fake_hd::run_cycles(1);
-    DeviceSample s;
-    d.read(k, s);
-    return s;
-  }
-  static Vec3 fake_force() {
-    const auto f = fake_hd::observed().force;
-    return Vec3(f[0], f[1], f[2]);
-  }
+  static void cycle(Device&) { fake_hd::run_cycles(1); }
+  static fake_hd::Observed observed() { return fake_hd::observed(); }
 };
-
-std::string config_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
-}
+using OpenHaptics = test::AdapterTest<OpenHapticsSdk>;
+using test::config_error;
 
 TEST_F(OpenHaptics, OpensEnablesForcesSchedulesAndClosesCleanly) {
   {

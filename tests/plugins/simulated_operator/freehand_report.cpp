@@ -9,18 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "quantile.h"
 #include "teleop/operator/freehand.h"
 #include "teleop/operator/simulated_operator.h"
 
-namespace {
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto i = static_cast<std::size_t>(pos);
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
-}  // namespace
+using teleop::test::quantile;
 
 int main(int argc, char** argv) {
   using namespace teleop::op;

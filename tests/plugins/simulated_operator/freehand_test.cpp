@@ -6,6 +6,7 @@
 
 #include <algorithm>
 
+#include "quantile.h"
 #include "teleop/operator/simulated_operator.h"
 
 namespace teleop::op {
@@ -17,13 +18,7 @@ ParamValues defaults() { return ParamValues::defaults(block_info().params); }
 constexpr double kHumanMean = -7.25;
 constexpr double kHumanPeak = -12.16;
 
-double quantile(std::vector<double> v, double q) {
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto i = static_cast<std::size_t>(pos);
-  const double f = pos - static_cast<double>(i);
-  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
-}
+using test::quantile;
 
 // Operators 1-20 (the batch's seeds): the median person writes like the paper's human, and
 // people differ: the 10th-90th percentile range of the mean force is at least 2 N wide.
