@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <initializer_list>
 #include <optional>
 #include <string_view>
 
@@ -51,6 +52,33 @@ int run_gui(int argc, char** argv) {
   return entry(argc, argv);
 }
 
+// A command-line option --<name>, taking a value shown as `value` in --help when given.
+QCommandLineOption option(const char* name, const char* description, const char* value = nullptr) {
+  QCommandLineOption o(QString::fromUtf8(name), QString::fromUtf8(description));
+  if (value != nullptr) o.setValueName(QString::fromUtf8(value));
+  return o;
+}
+
+// Prints "teleop-console: error: <message>" on stderr; returns the usage-error exit code, 2.
+int usage_error(const QString& message) {
+  std::fprintf(stderr, "teleop-console: error: %s\n", qPrintable(message));
+  return 2;
+}
+
+// The usage error "--<option> needs --<needed> (see --help)" for the first of `options` set on
+// `cli` while `needed` is not; 0 when there is none.
+int needs(const QCommandLineParser& cli, std::initializer_list<const QCommandLineOption*> options,
+          const char* needed, bool needed_set) {
+  if (needed_set) return 0;
+  for (const QCommandLineOption* o : options) {
+    if (cli.isSet(*o)) {
+      return usage_error(QStringLiteral("--%1 needs --%2 (see --help)")
+                             .arg(o->names().first(), QString::fromUtf8(needed)));
+    }
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -80,83 +108,70 @@ int main(int argc, char** argv) {
           .arg(teleop::app::default_scenario_name()));
   cli.addHelpOption();
   cli.addVersionOption();
-  const QCommandLineOption headless(QStringLiteral("headless"),
-                                    QStringLiteral("Run without a GUI, as fast as possible."));
-  const QCommandLineOption list(QStringLiteral("list-plugins"),
-                                QStringLiteral("List plugins with their load status and exit."));
-  const QCommandLineOption params(QStringLiteral("list-parameters"),
-                                  QStringLiteral("Print every scenario key (Markdown) and exit."));
-  const QCommandLineOption batch(QStringLiteral("batch"),
-                                 QStringLiteral("Batch mode: seeded trials of --scenarios."));
-  const QCommandLineOption scenarios(
-      QStringLiteral("scenarios"),
-      QStringLiteral("Batch: comma-separated scenarios (files, names, or a unique stem prefix "
-                     "before '-', e.g. A for A-measured-feedback)."),
-      QStringLiteral("A,B,..."));
-  const QCommandLineOption trials(QStringLiteral("trials"),
-                                  QStringLiteral("Batch: trials per scenario (default 1)."),
-                                  QStringLiteral("N"));
-  const QCommandLineOption jobs(QStringLiteral("jobs"),
-                                QStringLiteral("Batch: worker threads (default: one per core)."),
-                                QStringLiteral("J"));
-  const QCommandLineOption shard(QStringLiteral("shard"),
-                                 QStringLiteral("Batch: run only slice i of n of the trial list."),
-                                 QStringLiteral("i/n"));
-  const QCommandLineOption claims(
-      QStringLiteral("claims"),
-      QStringLiteral("Batch/merge: check the claims of FILE (a path or a name in the installed "
-                     "claims folder), or none; default: every installed claims file whose "
-                     "scenarios the batch runs (docs/batch.md)."),
-      QStringLiteral("FILE"));
-  const QCommandLineOption sweep(
-      QStringLiteral("sweep"),
-      QStringLiteral("Batch: run every trial with each value of scenario KEY (repeatable: the "
-                     "grid is the product of the lists; vectors as [x,y,z])."),
-      QStringLiteral("KEY=V1,V2,..."));
-  const QCommandLineOption sweep_zip(
-      QStringLiteral("sweep-zip"),
-      QStringLiteral(
-          "Batch: pair the --sweep lists (i-th value of each) instead of their product."));
-  const QCommandLineOption slurm(
-      QStringLiteral("slurm"),
-      QStringLiteral("Batch: submit to Slurm: a job array (one task per shard) and a merge job "
-                     "that writes OUT's tables and report."));
-  const QCommandLineOption slurm_opt(
-      QStringLiteral("slurm-opt"),
-      QStringLiteral("Batch --slurm: extra sbatch options, e.g. \"--partition=x --time=1:00:00\"."),
-      QStringLiteral("OPTS"));
-  const QCommandLineOption slurm_shards(
-      QStringLiteral("slurm-shards"),
-      QStringLiteral("Batch --slurm: number of shards (array tasks); default min(trials, 16)."),
-      QStringLiteral("N"));
-  const QCommandLineOption slurm_dry_run(
-      QStringLiteral("slurm-dry-run"),
-      QStringLiteral("Batch: print the Slurm job scripts; write and submit nothing."));
-  const QCommandLineOption no_report(
-      QStringLiteral("no-report"),
-      QStringLiteral("Batch/merge: write the tables only, do not run teleop-report."));
-  const QCommandLineOption keep_logs(
-      QStringLiteral("keep-logs"),
-      QStringLiteral("Batch: per-trial log.csv/trace.csv at every 10th tick (reduced, default, "
-                     "~1 MB per 30 s trial) or every tick (all)."),
-      QStringLiteral("reduced|all"));
-  const QCommandLineOption merge(
-      QStringLiteral("merge"),
-      QStringLiteral("Merge the batch folders given as arguments into --out."));
-  const QCommandLineOption record_rate(
-      QStringLiteral("record-rate"),
-      QStringLiteral("Rate of the episode's ACT datasets; divides the control rate (default 50)."),
-      QStringLiteral("HZ"));
-  const QCommandLineOption replay_device(
-      QStringLiteral("replay-device"),
-      QStringLiteral("Counterfactual re-run: replace the scenario's device by device_replay of an "
-                     "episode's recorded stylus (open loop on the operator side)."),
-      QStringLiteral("EP.h5"));
-  const QCommandLineOption export_csv(
-      QStringLiteral("export-csv"),
-      QStringLiteral("Write the episode's /raw/ streams to --out as CSV (one column per signal) "
-                     "and exit."),
-      QStringLiteral("EP.h5"));
+  const QCommandLineOption headless = option("headless", "Run without a GUI, as fast as possible.");
+  const QCommandLineOption list =
+      option("list-plugins", "List plugins with their load status and exit.");
+  const QCommandLineOption params =
+      option("list-parameters", "Print every scenario key (Markdown) and exit.");
+  const QCommandLineOption batch = option("batch", "Batch mode: seeded trials of --scenarios.");
+  const QCommandLineOption scenarios =
+      option("scenarios",
+             "Batch: comma-separated scenarios (files, names, or a unique stem prefix "
+             "before '-', e.g. A for A-measured-feedback).",
+             "A,B,...");
+  const QCommandLineOption trials =
+      option("trials", "Batch: trials per scenario (default 1).", "N");
+  const QCommandLineOption jobs =
+      option("jobs", "Batch: worker threads (default: one per core).", "J");
+  const QCommandLineOption shard =
+      option("shard", "Batch: run only slice i of n of the trial list.", "i/n");
+  const QCommandLineOption claims =
+      option("claims",
+             "Batch/merge: check the claims of FILE (a path or a name in the installed "
+             "claims folder), or none; default: every installed claims file whose "
+             "scenarios the batch runs (docs/batch.md).",
+             "FILE");
+  const QCommandLineOption sweep =
+      option("sweep",
+             "Batch: run every trial with each value of scenario KEY (repeatable: the "
+             "grid is the product of the lists; vectors as [x,y,z]).",
+             "KEY=V1,V2,...");
+  const QCommandLineOption sweep_zip = option(
+      "sweep-zip", "Batch: pair the --sweep lists (i-th value of each) instead of their product.");
+  const QCommandLineOption slurm =
+      option("slurm",
+             "Batch: submit to Slurm: a job array (one task per shard) and a merge job "
+             "that writes OUT's tables and report.");
+  const QCommandLineOption slurm_opt =
+      option("slurm-opt",
+             "Batch --slurm: extra sbatch options, e.g. \"--partition=x --time=1:00:00\".", "OPTS");
+  const QCommandLineOption slurm_shards =
+      option("slurm-shards",
+             "Batch --slurm: number of shards (array tasks); default min(trials, 16).", "N");
+  const QCommandLineOption slurm_dry_run =
+      option("slurm-dry-run", "Batch: print the Slurm job scripts; write and submit nothing.");
+  const QCommandLineOption no_report =
+      option("no-report", "Batch/merge: write the tables only, do not run teleop-report.");
+  const QCommandLineOption keep_logs =
+      option("keep-logs",
+             "Batch: per-trial log.csv/trace.csv at every 10th tick (reduced, default, "
+             "~1 MB per 30 s trial) or every tick (all).",
+             "reduced|all");
+  const QCommandLineOption merge =
+      option("merge", "Merge the batch folders given as arguments into --out.");
+  const QCommandLineOption record_rate =
+      option("record-rate",
+             "Rate of the episode's ACT datasets; divides the control rate (default 50).", "HZ");
+  const QCommandLineOption replay_device =
+      option("replay-device",
+             "Counterfactual re-run: replace the scenario's device by device_replay of an "
+             "episode's recorded stylus (open loop on the operator side).",
+             "EP.h5");
+  const QCommandLineOption export_csv =
+      option("export-csv",
+             "Write the episode's /raw/ streams to --out as CSV (one column per signal) "
+             "and exit.",
+             "EP.h5");
   const teleop::host::RunOptions run;  // shared with the GUI
   const auto& [scenario, seed, duration, set, plugin_path, out, quiet, record] = run;
   cli.addOption(headless);
@@ -168,8 +183,7 @@ int main(int argc, char** argv) {
   const teleop::host::GuiOptions gui;  // listed in --help, refused below
   gui.add_to(cli);
   if (!cli.parse(QCoreApplication::arguments())) {
-    std::fprintf(stderr, "teleop-console: error: %s\n(see --help)\n", qPrintable(cli.errorText()));
-    return 2;
+    return usage_error(cli.errorText() + QStringLiteral("\n(see --help)"));
   }
   if (cli.isSet(QStringLiteral("help"))) cli.showHelp(0);
   if (cli.isSet(QStringLiteral("version"))) {  // help2man format: "name version", then notices
@@ -178,11 +192,9 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (const QString g = gui.first_set(cli); !g.isEmpty()) {
-    std::fprintf(stderr,
-                 "teleop-console: error: --%s is a GUI option; run without --headless with a "
-                 "display (e.g. under xvfb-run)\n",
-                 qPrintable(g));
-    return 2;
+    return usage_error(QStringLiteral("--%1 is a GUI option; run without --headless with a "
+                                      "display (e.g. under xvfb-run)")
+                           .arg(g));
   }
   QStringList command;
   for (int i = 0; i < argc; ++i) command << QString::fromLocal8Bit(argv[i]);
@@ -196,31 +208,23 @@ int main(int argc, char** argv) {
     mo.command = command;
     return teleop::app::run_merge(mo);
   }
-  for (const auto* o : {&scenarios, &trials, &jobs, &shard, &claims, &sweep, &sweep_zip, &slurm,
-                        &slurm_opt, &slurm_shards, &slurm_dry_run, &no_report, &keep_logs}) {
-    if (!cli.isSet(batch) && cli.isSet(*o)) {
-      std::fprintf(stderr, "teleop-console: error: --%s needs --batch (see --help)\n",
-                   qPrintable(o->names().first()));
-      return 2;
-    }
+  if (const int rc = needs(cli,
+                           {&scenarios, &trials, &jobs, &shard, &claims, &sweep, &sweep_zip, &slurm,
+                            &slurm_opt, &slurm_shards, &slurm_dry_run, &no_report, &keep_logs},
+                           "batch", cli.isSet(batch))) {
+    return rc;
   }
   if (!cli.positionalArguments().isEmpty()) {
-    std::fprintf(stderr, "teleop-console: error: unexpected argument '%s' (see --help)\n",
-                 qPrintable(cli.positionalArguments().first()));
-    return 2;
+    return usage_error(QStringLiteral("unexpected argument '%1' (see --help)")
+                           .arg(cli.positionalArguments().first()));
   }
   if (cli.isSet(export_csv)) {
     return teleop::app::export_episode_csv(cli.value(export_csv), cli.value(out), cli.isSet(quiet));
   }
-  if (cli.isSet(record_rate) && !cli.isSet(record)) {
-    std::fprintf(stderr, "teleop-console: error: --record-rate needs --record (see --help)\n");
-    return 2;
-  }
+  if (const int rc = needs(cli, {&record_rate}, "record", cli.isSet(record))) return rc;
   if (cli.isSet(batch) && (cli.isSet(record) || cli.isSet(replay_device))) {
-    std::fprintf(
-        stderr,
-        "teleop-console: error: --record and --replay-device take a single run, not --batch\n");
-    return 2;
+    return usage_error(
+        QStringLiteral("--record and --replay-device take a single run, not --batch"));
   }
   if (cli.isSet(list)) return teleop::app::list_plugins(cli.values(plugin_path));
   if (cli.isSet(params)) return teleop::app::print_parameter_reference(cli.values(plugin_path));
@@ -247,8 +251,7 @@ int main(int argc, char** argv) {
     bo.report = !cli.isSet(no_report);
     bo.command = command;
     if (cli.isSet(scenario)) {
-      std::fprintf(stderr, "teleop-console: error: --batch takes --scenarios, not --scenario\n");
-      return 2;
+      return usage_error(QStringLiteral("--batch takes --scenarios, not --scenario"));
     }
     if (cli.isSet(slurm) || cli.isSet(slurm_dry_run)) {
       teleop::app::SlurmOptions so;
@@ -257,13 +260,7 @@ int main(int argc, char** argv) {
       for (const QString& o : cli.values(slurm_opt)) so.sbatch << QProcess::splitCommand(o);
       return teleop::app::run_slurm_batch(bo, so);
     }
-    for (const auto* o : {&slurm_opt, &slurm_shards}) {
-      if (cli.isSet(*o)) {
-        std::fprintf(stderr, "teleop-console: error: --%s needs --slurm (see --help)\n",
-                     qPrintable(o->names().first()));
-        return 2;
-      }
-    }
+    if (const int rc = needs(cli, {&slurm_opt, &slurm_shards}, "slurm", false)) return rc;
     return teleop::app::run_batch(bo);
   }
 
