@@ -165,6 +165,12 @@ ServoLinkedDevice::Config servo_device_config(double force_limit, double device_
   return c;
 }
 
+std::string already_open_message(const std::string& block, const std::string& device,
+                                 const char* keys) {
+  return block + ": the " + device + " is already open in this process with other settings (" +
+         keys + "); close the other scenario first";
+}
+
 ServoSample first_servo_sample(ServoLink& link, const std::string& block, const char* loop,
                                const std::string& device) {
   ServoSample first;

@@ -307,10 +307,9 @@ std::unique_ptr<Device> create_device(const ParamValues& values, const BlockCont
         return open.key() == key && open.manual() == hooks.manual_servo;
       },
       [](const Connection& open) {
-        return std::string(kBlock) + ": the " + open.name() +
-               " is already open in this process with other settings (device_index, "
-               "calibration, servo_rate, realtime, command_timeout, ramp_time); close the other "
-               "scenario first";
+        return already_open_message(kBlock, open.name(),
+                                    "device_index, calibration, servo_rate, realtime, "
+                                    "command_timeout, ramp_time");
       },
       [&] {
         auto fresh = std::make_shared<Connection>(

@@ -248,9 +248,8 @@ std::unique_ptr<Device> create_device(const ParamValues& values, const BlockCont
   std::shared_ptr<Connection> c = g_connection.get(
       [&](const Connection& open) { return open.key() == key; },
       [](const Connection& open) {
-        return std::string(kBlock) + ": the " + open.model() +
-               " is already open in this process with other settings (device_name, "
-               "command_timeout, ramp_time); close the other scenario first";
+        return already_open_message(kBlock, open.model(),
+                                    "device_name, command_timeout, ramp_time");
       },
       [&] {
         auto fresh = std::make_shared<Connection>(

@@ -71,6 +71,12 @@ class SharedConnection {
   std::weak_ptr<Connection> open_;
 };
 
+/// The ConfigError text of a factory finding its device open with other settings: "<block>: the
+/// <device> is already open in this process with other settings (<keys>); close the other
+/// scenario first".
+std::string already_open_message(const std::string& block, const std::string& device,
+                                 const char* keys);
+
 /// Waits (at most 1 s) for the first sample of a servo loop that was just started; throws
 /// ConfigError "<block>: the servo <loop> did not run within 1 s" or "<block>: <device>: <the
 /// SDK's error text>".
