@@ -38,13 +38,35 @@ void arrow(QPainter& p, QPointF from, QPointF to, const QColor& c) {
   p.drawPolygon(head, 3);
 }
 
+// The stylus marker's outline and fill: green when engaged, grey when clutched out.
+void stylus_marker_style(QPainter& p, bool engaged) {
+  p.setPen(QPen(Qt::white, 1.5));
+  p.setBrush(engaged ? QColor(60, 200, 90) : QColor(150, 150, 150));
+}
+
 }  // namespace
 
-/// The board plane (device x right, y up) over the workspace box.
-class PadArea : public QWidget {
+/// A widget of the panel that draws (and steers) its state.
+class PanelPart : public QWidget {
  public:
-  explicit PadArea(StylusPanel* panel) : QWidget(panel), panel_(panel) {
-    setObjectName(QStringLiteral("virtualStylusPad"));
+  PanelPart(StylusPanel* panel, const QString& name) : QWidget(panel), panel_(panel) {
+    setObjectName(name);
+  }
+
+ protected:
+  /// The wheel moves the target along the board normal, one step per notch.
+  void wheel_steps_normal(QWheelEvent* e) {
+    panel_->step_normal(e->angleDelta().y() / 120.0);
+    e->accept();
+  }
+
+  StylusPanel* panel_;
+};
+
+/// The board plane (device x right, y up) over the workspace box.
+class PadArea : public PanelPart {
+ public:
+  explicit PadArea(StylusPanel* panel) : PanelPart(panel, QStringLiteral("virtualStylusPad")) {
     setMinimumSize(200, 150);
     setFocusPolicy(Qt::StrongFocus);
     setCursor(Qt::CrossCursor);
@@ -84,10 +106,7 @@ class PadArea : public QWidget {
   void mouseMoveEvent(QMouseEvent* e) override {
     if (e->buttons() & Qt::LeftButton) panel_->set_target_from_pad(e->position());
   }
-  void wheelEvent(QWheelEvent* e) override {
-    panel_->step_normal(e->angleDelta().y() / 120.0);
-    e->accept();
-  }
+  void wheelEvent(QWheelEvent* e) override { wheel_steps_normal(e); }
   void paintEvent(QPaintEvent*) override {
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
@@ -114,29 +133,25 @@ class PadArea : public QWidget {
     const StylusStatus& st = s.status_;
     const QPointF c = to_px(st.stylus[0], st.stylus[1]);
     // Rendered force, in-plane components: 40 % of the pad's height at the force limit.
-    const double lim = st.force_limit > 0 ? st.force_limit : s.config_.force_limit;
+    const double lim = s.shown_force_limit();
     const double n = norm3(st.force);
     if (n > 1e-6 && lim > 0) {
       const double scale = 0.4 * b.height() / lim;
       arrow(p, c, c + QPointF(st.force[0] * scale, -st.force[1] * scale), force_colour(n, lim));
     }
-    p.setPen(QPen(Qt::white, 1.5));
-    p.setBrush(st.engaged ? QColor(60, 200, 90) : QColor(150, 150, 150));
+    stylus_marker_style(p, st.engaged);
     p.drawEllipse(c, 7, 7);
     p.setPen(QColor(230, 230, 230));
     p.drawText(rect().adjusted(10, 4, -10, -4), Qt::AlignTop | Qt::AlignLeft,
                tr("board plane (x →, y ↑)"));
   }
-
- private:
-  StylusPanel* panel_;
 };
 
 /// The board-normal axis (device z, towards the operator = away from the board).
-class NormalGauge : public QWidget {
+class NormalGauge : public PanelPart {
  public:
-  explicit NormalGauge(StylusPanel* panel) : QWidget(panel), panel_(panel) {
-    setObjectName(QStringLiteral("virtualStylusNormal"));
+  explicit NormalGauge(StylusPanel* panel)
+      : PanelPart(panel, QStringLiteral("virtualStylusNormal")) {
     setFixedWidth(46);
     setMinimumHeight(150);
     setFocusPolicy(Qt::StrongFocus);
@@ -144,10 +159,7 @@ class NormalGauge : public QWidget {
   }
 
  protected:
-  void wheelEvent(QWheelEvent* e) override {
-    panel_->step_normal(e->angleDelta().y() / 120.0);
-    e->accept();
-  }
+  void wheelEvent(QWheelEvent* e) override { wheel_steps_normal(e); }
   void paintEvent(QPaintEvent*) override {
     QPainter p(this);
     p.setRenderHint(QPainter::Antialiasing);
@@ -160,7 +172,7 @@ class NormalGauge : public QWidget {
       return bar.bottom() - std::clamp(u, 0.0, 1.0) * bar.height();
     };
     const StylusStatus& st = panel_->status_;
-    const double lim = st.force_limit > 0 ? st.force_limit : c.force_limit;
+    const double lim = panel_->shown_force_limit();
     p.setPen(QPen(QColor(255, 255, 255, 160), 1, Qt::DashLine));
     const double ty = y_of(panel_->target_[2]);
     p.drawLine(QPointF(bar.left() - 6, ty), QPointF(bar.right() + 6, ty));
@@ -170,20 +182,16 @@ class NormalGauge : public QWidget {
       arrow(p, QPointF(bar.center().x(), sy), QPointF(bar.center().x(), sy - len),
             force_colour(norm3(st.force), lim));
     }
-    p.setPen(QPen(Qt::white, 1.5));
-    p.setBrush(st.engaged ? QColor(60, 200, 90) : QColor(150, 150, 150));
+    stylus_marker_style(p, st.engaged);
     p.drawRect(QRectF(bar.left() - 4, sy - 4, bar.width() + 8, 8));
   }
-
- private:
-  StylusPanel* panel_;
 };
 
 /// |f| against the device's force limit, with the numbers.
-class ForceBar : public QWidget {
+class ForceBar : public PanelPart {
  public:
-  explicit ForceBar(StylusPanel* panel) : QWidget(panel), panel_(panel) {
-    setObjectName(QStringLiteral("virtualStylusForceBar"));
+  explicit ForceBar(StylusPanel* panel)
+      : PanelPart(panel, QStringLiteral("virtualStylusForceBar")) {
     setFixedHeight(22);
   }
 
@@ -191,7 +199,7 @@ class ForceBar : public QWidget {
   void paintEvent(QPaintEvent*) override {
     QPainter p(this);
     const StylusStatus& st = panel_->status_;
-    const double lim = st.force_limit > 0 ? st.force_limit : panel_->config_.force_limit;
+    const double lim = panel_->shown_force_limit();
     const double n = norm3(st.force);
     const QRectF r = QRectF(rect()).adjusted(1, 1, -1, -1);
     p.fillRect(r, QColor(60, 64, 72));
@@ -200,9 +208,6 @@ class ForceBar : public QWidget {
     p.setPen(Qt::white);
     p.drawText(r, Qt::AlignCenter, tr("|f_h| %1 N / %2 N").arg(n, 0, 'f', 2).arg(lim, 0, 'f', 2));
   }
-
- private:
-  StylusPanel* panel_;
 };
 
 StylusPanel::StylusPanel(std::shared_ptr<InputState> state, QWidget* parent)

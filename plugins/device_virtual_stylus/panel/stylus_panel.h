@@ -15,6 +15,7 @@ class QTimer;
 
 namespace teleop::vstylus {
 
+class PanelPart;
 class PadArea;
 class NormalGauge;
 class ForceBar;
@@ -40,6 +41,10 @@ class StylusPanel : public QWidget {
   const StylusStatus& status() const { return status_; }
   /// The latest configuration read from the device.
   const PadConfig& config() const { return config_; }
+  /// The force limit the pad draws forces against: the device's, else the configured one (N).
+  double shown_force_limit() const {
+    return status_.force_limit > 0 ? status_.force_limit : config_.force_limit;
+  }
   /// Reads the shared state and repaints (also called by the 30 Hz timer).
   void refresh();
 
@@ -62,6 +67,7 @@ class StylusPanel : public QWidget {
   bool engaged_ = false;
   StylusStatus status_;
   PadConfig config_;
+  friend class PanelPart;
   friend class PadArea;
   friend class NormalGauge;
   friend class ForceBar;
