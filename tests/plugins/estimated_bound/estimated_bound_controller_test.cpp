@@ -30,22 +30,26 @@ struct Plane {
   }
 };
 
-// Paper-like values (scenario C's normal axis), the point robot needs no servo model.
-ParamValues d_values() {
+// Paper-like admittance (scenario C's normal axis), shared by scenario D's and C's controllers.
+ParamValues admittance_values() {
   ParamValues v;
   v.set_vec3("mass", Vec3::Constant(2.0));
   v.set_vec3("damping", Vec3(400.0, 400.0, 99.0));
   v.set_vec3("stiffness", Vec3(20000.0, 20000.0, 2500.0));
+  return v;
+}
+
+// Scenario D's controller; the point robot needs no servo model.
+ParamValues d_values() {
+  ParamValues v = admittance_values();
   v.set_scalar("tracking.bandwidth", 0.0);
   v.set_scalar("tracking.compliance", 0.0);
   return v;
 }
 
+// Scenario C's controller (the admittance plugin with the reference saturation).
 ParamValues c_values() {
-  ParamValues v;
-  v.set_vec3("mass", Vec3::Constant(2.0));
-  v.set_vec3("damping", Vec3(400.0, 400.0, 99.0));
-  v.set_vec3("stiffness", Vec3(20000.0, 20000.0, 2500.0));
+  ParamValues v = admittance_values();
   v.set_flag("saturation.enabled", true);
   v.set_vec3("saturation.threshold", Vec3::Constant(12.0));
   v.set_vec3("saturation.env_stiffness", Vec3::Constant(2e4));

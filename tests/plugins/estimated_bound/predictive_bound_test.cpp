@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 
 namespace teleop::estimated_bound {
 namespace {
@@ -34,6 +35,26 @@ struct Plant {
     st.force = st.anchor_force = force();  // what the sensor reads for the next tick
   }
 };
+
+// The operator's reference moves from 5 mm in front of the surface into it at `speed` (m/s), up
+// to 40 mm, for 3 s at 1 kHz through `gov`, which is told `surface` every tick; the plant
+// follows. Returns the peak contact force; `check` sees every decision.
+double press(PredictiveBound& gov, Plant& plant, double speed,
+             const PredictiveBound::Surface& surface,
+             const std::function<void(const PredictiveBound::Outputs&)>& check = nullptr) {
+  plant.st.tip = TrackingModel::at_rest(-5e-3);
+  gov.reset(-5e-3);
+  double peak = 0.0;
+  for (int i = 0; i < 3000; ++i) {
+    PredictiveBound::Outputs out;
+    const double s_h = std::min(-5e-3 + speed * i * 1e-3, 0.04);
+    gov.step(s_h, surface, plant.st, out);
+    if (check) check(out);
+    plant.step(out.s_d);
+    peak = std::max(peak, plant.force());
+  }
+  return peak;
+}
 
 PredictiveBound::State at(double e, double x, double f) {
   PredictiveBound::State st;
@@ -154,17 +175,10 @@ TEST(PredictiveBound, AnUnconfidentWrongEstimateDoesNotBreakTheBound) {
     const double confidence = 0.1;
     PredictiveBound gov(p);
     Plant plant{gov, 2e4, 0.0};
-    plant.st.tip = TrackingModel::at_rest(-5e-3);
-    gov.reset(-5e-3);
-    double peak = 0.0;
-    for (int i = 0; i < 3000; ++i) {
-      PredictiveBound::Outputs out;
-      const double s_h = std::min(-5e-3 + 0.1 * i * 1e-3, 0.04);
-      gov.step(s_h, {true, 2e4, 2e-3, 0.0, confidence}, plant.st, out);
-      EXPECT_EQ(out.fallback, confidence < p.confidence);
-      plant.step(out.s_d);
-      peak = std::max(peak, plant.force());
-    }
+    const double peak = press(gov, plant, 0.1, {true, 2e4, 2e-3, 0.0, confidence},
+                              [&](const PredictiveBound::Outputs& out) {
+                                EXPECT_EQ(out.fallback, confidence < p.confidence);
+                              });
     EXPECT_LE(peak, 12.0) << "servo " << servo;
     EXPECT_GT(plant.force(), 6.0) << "conservative, but still pressing; servo " << servo;
   }
@@ -179,17 +193,7 @@ TEST(PredictiveBound, AConfidentEstimateTooFarIsCorrectedByTheMeasuredForce) {
     p.anchor_force = anchor_force;
     PredictiveBound gov(p);
     Plant plant{gov, 2e4, 0.0};
-    plant.st.tip = TrackingModel::at_rest(-5e-3);
-    gov.reset(-5e-3);
-    double peak = 0.0;
-    for (int i = 0; i < 3000; ++i) {
-      PredictiveBound::Outputs out;
-      const double s_h = std::min(-5e-3 + 0.05 * i * 1e-3, 0.04);
-      gov.step(s_h, known(2e4, 1e-3), plant.st, out);
-      plant.step(out.s_d);
-      peak = std::max(peak, plant.force());
-    }
-    return peak;
+    return press(gov, plant, 0.05, known(2e4, 1e-3));
   };
   EXPECT_LE(peak_with(5.0), 12.0);
   EXPECT_GT(peak_with(1e4), 15.0) << "without the anchor the wrong estimate breaks the bound";
