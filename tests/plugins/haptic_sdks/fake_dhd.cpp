@@ -37,10 +37,11 @@ Observed observed() {
   return g_seen;
 }
 
-Script& script_locked() { return g_script; }
-void lock() { g_mutex.lock(); }
-void unlock() {
-  g_mutex.unlock();
+void edit(const std::function<void(Script&)>& f) {
+  {
+    std::lock_guard<std::mutex> lock(g_mutex);
+    f(g_script);
+  }
   g_changed.notify_all();
 }
 

@@ -6,6 +6,7 @@
 #include <drdc.h>
 
 #include <array>
+#include <functional>
 #include <string>
 
 namespace fake_dhd {
@@ -43,19 +44,7 @@ struct Observed {
 void reset();
 /// A copy of the observations.
 Observed observed();
-/// Changes the script under the fake's lock.
-template <typename F>
-void edit(F&& f);
-
-// implementation detail of edit()
-Script& script_locked();
-void lock();
-void unlock();
-template <typename F>
-void edit(F&& f) {
-  lock();
-  f(script_locked());
-  unlock();
-}
+/// Changes the script under the fake's lock: `f` gets the current script.
+void edit(const std::function<void(Script&)>& f);
 
 }  // namespace fake_dhd

@@ -98,9 +98,10 @@ void set_position_mm(double x, double y, double z) {
   g_script.transform[14] = z;
 }
 
-Script& script_locked() { return g_script; }
-void lock() { g_mutex.lock(); }
-void unlock() { g_mutex.unlock(); }
+void edit(const std::function<void(Script&)>& f) {
+  std::lock_guard<std::recursive_mutex> lock(g_mutex);
+  f(g_script);
+}
 
 }  // namespace fake_hd
 

@@ -7,6 +7,7 @@
 #include <HD/hd.h>
 
 #include <array>
+#include <functional>
 #include <string>
 
 namespace fake_hd {
@@ -43,25 +44,13 @@ struct Observed {
 /// Restores the default script (a present, calibrated Touch) and clears the observations.
 /// Stops a running scheduler first.
 void reset();
-/// Changes the script under the fake's lock; `edit` gets the current script.
-template <typename F>
-void edit(F&& edit);
+/// Changes the script under the fake's lock: `f` gets the current script.
+void edit(const std::function<void(Script&)>& f);
 /// A copy of the current observations.
 Observed observed();
 /// Manual mode: runs `n` scheduler cycles on the caller's thread.
 void run_cycles(int n);
 /// Sets the script's stylus position (mm) keeping the rotation.
 void set_position_mm(double x, double y, double z);
-
-// implementation detail of edit()
-Script& script_locked();
-void lock();
-void unlock();
-template <typename F>
-void edit(F&& f) {
-  lock();
-  f(script_locked());
-  unlock();
-}
 
 }  // namespace fake_hd

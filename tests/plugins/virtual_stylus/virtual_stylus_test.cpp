@@ -40,6 +40,15 @@ struct Rig {
   }
 };
 
+// The values of a pad that moves the stylus at most `max_speed` (m/s) towards its target,
+// low-passed over `smoothing` (s).
+ParamValues motion_values(double max_speed, double smoothing) {
+  ParamValues v;
+  v.set_scalar("max_speed", max_speed);
+  v.set_scalar("smoothing", smoothing);
+  return v;
+}
+
 TEST(VirtualStylus, TableDefaultsAndValidation) {
   const ParamTable t = param_table();
   for (const char* k :
@@ -78,10 +87,7 @@ TEST(VirtualStylus, WithoutAPadItHoldsStillAtStartDisengaged) {
 }
 
 TEST(VirtualStylus, AMouseJumpIsRateLimited) {
-  ParamValues v;
-  v.set_scalar("max_speed", 0.2);
-  v.set_scalar("smoothing", 0.0);
-  Rig r(v);
+  Rig r(motion_values(0.2, 0.0));
   r.read();
   r.command(Vec3(0.07, 0, 0), false);  // a 7 cm jump of the pad
   Vec3 prev = r.read().stylus.p;
@@ -98,10 +104,7 @@ TEST(VirtualStylus, AMouseJumpIsRateLimited) {
 }
 
 TEST(VirtualStylus, SmoothingFiltersTheTarget) {
-  ParamValues v;
-  v.set_scalar("max_speed", 10.0);
-  v.set_scalar("smoothing", 0.05);
-  Rig r(v);
+  Rig r(motion_values(10.0, 0.05));
   r.read();
   r.command(Vec3(0.01, 0, 0), false);
   Vec3 p;
@@ -110,11 +113,9 @@ TEST(VirtualStylus, SmoothingFiltersTheTarget) {
 }
 
 TEST(VirtualStylus, StaysInTheWorkspaceBox) {
-  ParamValues v;
+  ParamValues v = motion_values(10.0, 0.0);
   v.set_vec3("start", Vec3(0.0, 0.01, 0.0));
   v.set_vec3("workspace", Vec3(0.1, 0.06, 0.04));
-  v.set_scalar("max_speed", 10.0);
-  v.set_scalar("smoothing", 0.0);
   Rig r(v);
   r.read();
   r.command(Vec3(1.0, -1.0, -1.0), true);
@@ -129,10 +130,7 @@ TEST(VirtualStylus, StaysInTheWorkspaceBox) {
 }
 
 TEST(VirtualStylus, ClutchRepositionsWithoutMovingTheRobot) {
-  ParamValues v;
-  v.set_scalar("max_speed", 10.0);
-  v.set_scalar("smoothing", 0.0);
-  Rig r(v);
+  Rig r(motion_values(10.0, 0.0));
   StylusMapping::Params mp;
   StylusMapping::State ms = StylusMapping::make_state(Pose{});
   Pose robot;
