@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "teleop/core/param_fields.h"
+
 namespace teleop {
 
 const char* to_string(SafetyCheck c) noexcept {
@@ -92,64 +94,55 @@ bool is_protective_stop(SafetyCheck c) noexcept {
          c == SafetyCheck::kSensorBiasDrift;
 }
 
-ParamTable SafetySupervisor::param_table() {
-  const Params d;
+namespace {
+using Params = SafetySupervisor::Params;
+
+ParamFields<Params> fields() {
   return {
-      scalar_param("force_limit", "N", d.force_limit, 0.1, 1e4,
-                   "protective stop when the sensed force magnitude exceeds this"),
-      int_param("device_timeout", "periods", d.device_timeout, 1, 1000,
-                "device fault when no fresh, finite sample arrived for this many periods"),
-      int_param("remote_timeout", "periods", d.remote_timeout, 1, 1000,
-                "remote stale when its pose did not change for this many periods although the "
-                "command moved"),
-      vec3_param("workspace_min", "m", d.workspace_min, -100.0, 100.0,
-                 "lower corner of the box the commanded position is clamped into (robot base)"),
-      vec3_param("workspace_max", "m", d.workspace_max, -100.0, 100.0,
-                 "upper corner of the box the commanded position is clamped into (robot base)"),
-      scalar_param("max_speed", "m/s", d.max_speed, 0.001, 100.0,
-                   "rate limit on reference and command position steps"),
-      scalar_param("max_angular_speed", "rad/s", d.max_angular_speed, 0.001, 1000.0,
-                   "rate limit on reference and command orientation steps"),
-      scalar_param("render_force_limit", "N", d.render_force_limit, 0.0, 1000.0,
-                   "cap on the rendered device force, independent of the feedback plugin"),
-      scalar_param("render_force_rate", "N/s", d.render_force_rate, 1.0, 1e7,
-                   "cap on the change of the rendered device force"),
-      scalar_param("ft_force_range", "N", d.ft_force_range, 0.1, 1e5,
-                   "F/T force range per axis: a reading at or beyond it is a saturated sensor"),
-      scalar_param("ft_torque_range", "N m", d.ft_torque_range, 0.01, 1e4,
-                   "F/T torque range per axis: a reading at or beyond it is a saturated sensor"),
-      int_param("ft_frozen_ticks", "ticks", d.ft_frozen_ticks, 0, 1000000,
-                "a non-zero F/T reading bit-identical for this many ticks is frozen (0: off; set "
-                "it for a sensor with noise)"),
-      scalar_param(
-          "ft_bias_limit", "N", d.ft_bias_limit, 0.0, 1e3,
-          "out-of-contact mean of the compensated force above this is bias drift (0: off)"),
-      scalar_param("ft_bias_time_constant", "s", 1.0, 0.01, 1000.0,
-                   "time constant of the out-of-contact mean used by the bias-drift check"),
+      field("force_limit", "N", &Params::force_limit, 0.1, 1e4,
+            "protective stop when the sensed force magnitude exceeds this"),
+      field("device_timeout", "periods", &Params::device_timeout, 1, 1000,
+            "device fault when no fresh, finite sample arrived for this many periods"),
+      field("remote_timeout", "periods", &Params::remote_timeout, 1, 1000,
+            "remote stale when its pose did not change for this many periods although the "
+            "command moved"),
+      field("workspace_min", "m", &Params::workspace_min, -100.0, 100.0,
+            "lower corner of the box the commanded position is clamped into (robot base)"),
+      field("workspace_max", "m", &Params::workspace_max, -100.0, 100.0,
+            "upper corner of the box the commanded position is clamped into (robot base)"),
+      field("max_speed", "m/s", &Params::max_speed, 0.001, 100.0,
+            "rate limit on reference and command position steps"),
+      field("max_angular_speed", "rad/s", &Params::max_angular_speed, 0.001, 1000.0,
+            "rate limit on reference and command orientation steps"),
+      field("render_force_limit", "N", &Params::render_force_limit, 0.0, 1000.0,
+            "cap on the rendered device force, independent of the feedback plugin"),
+      field("render_force_rate", "N/s", &Params::render_force_rate, 1.0, 1e7,
+            "cap on the change of the rendered device force"),
+      field("ft_force_range", "N", &Params::ft_force_range, 0.1, 1e5,
+            "F/T force range per axis: a reading at or beyond it is a saturated sensor"),
+      field("ft_torque_range", "N m", &Params::ft_torque_range, 0.01, 1e4,
+            "F/T torque range per axis: a reading at or beyond it is a saturated sensor"),
+      field("ft_frozen_ticks", "ticks", &Params::ft_frozen_ticks, 0, 1000000,
+            "a non-zero F/T reading bit-identical for this many ticks is frozen (0: off; set "
+            "it for a sensor with noise)"),
+      field("ft_bias_limit", "N", &Params::ft_bias_limit, 0.0, 1e3,
+            "out-of-contact mean of the compensated force above this is bias drift (0: off)"),
+      field("ft_bias_time_constant", "s", &Params::ft_bias_time_constant, 0.01, 1000.0,
+            "time constant of the out-of-contact mean used by the bias-drift check"),
   };
 }
+}  // namespace
+
+ParamTable SafetySupervisor::param_table() { return teleop::param_table(fields()); }
 
 SafetySupervisor::Params SafetySupervisor::configure(const ParamValues& values, int rate_hz) {
-  Params p;
-  p.force_limit = values.scalar("force_limit");
-  p.device_timeout = static_cast<int>(values.integer("device_timeout"));
-  p.remote_timeout = static_cast<int>(values.integer("remote_timeout"));
-  p.workspace_min = values.vec3("workspace_min");
-  p.workspace_max = values.vec3("workspace_max");
+  Params p = stored_params(fields(), values);
   for (int i = 0; i < 3; ++i) {
     if (!(p.workspace_min[i] < p.workspace_max[i]))
       throw ConfigError("safety.workspace_min: must be below safety.workspace_max on every axis");
   }
-  p.max_speed = values.scalar("max_speed");
-  p.max_angular_speed = values.scalar("max_angular_speed");
-  p.render_force_limit = values.scalar("render_force_limit");
-  p.render_force_rate = values.scalar("render_force_rate");
-  p.ft_force_range = values.scalar("ft_force_range");
-  p.ft_torque_range = values.scalar("ft_torque_range");
-  p.ft_frozen_ticks = static_cast<int>(values.integer("ft_frozen_ticks"));
-  p.ft_bias_limit = values.scalar("ft_bias_limit");
   p.dt = 1.0 / rate_hz;
-  p.ft_bias_alpha = 1.0 - std::exp(-p.dt / values.scalar("ft_bias_time_constant"));
+  p.ft_bias_alpha = 1.0 - std::exp(-p.dt / p.ft_bias_time_constant);
   return p;
 }
 

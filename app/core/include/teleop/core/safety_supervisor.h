@@ -69,6 +69,7 @@ class SafetySupervisor {
     double ft_torque_range = 20.0;       ///< N m, per-axis F/T torque range
     int ft_frozen_ticks = 0;             ///< identical readings => frozen (0: off)
     double ft_bias_limit = 0.25;         ///< N, out-of-contact mean force (0: off)
+    double ft_bias_time_constant = 1.0;  ///< s, time constant of that mean (gives ft_bias_alpha)
     double ft_bias_alpha = 0.001;        ///< per-tick weight of the out-of-contact mean
     double dt = 0.001;                   ///< s, one tick
   };
