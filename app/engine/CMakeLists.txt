@@ -9,6 +9,7 @@ add_library(teleop_engine SHARED
   src/scenario_writer.cpp
   src/scenario_sections.cpp
   src/session.cpp
+  src/retune.cpp
   src/master_station.cpp
   src/event_log.cpp
   src/link_supervisor.cpp

@@ -11,7 +11,8 @@ add_executable(engine_tests
   fuzz_regression_test.cpp
   event_log_test.cpp
   link_supervisor_test.cpp
-  split_safety_test.cpp)
+  split_safety_test.cpp
+  retune_session_test.cpp)
 target_link_libraries(engine_tests PRIVATE
   teleop_engine teleop_replay teleop_ideal_point teleop_admittance
   teleop_feedback_measured_cosh teleop_feedback_virtual_spring_damper teleop_feedback_none

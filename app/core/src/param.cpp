@@ -6,6 +6,10 @@
 
 namespace teleop {
 
+bool operator==(const ParamValue& a, const ParamValue& b) {
+  return a.type == b.type && a.numbers == b.numbers && a.text == b.text;
+}
+
 int ParamSpec::element_count() const noexcept {
   switch (type) {
     case ParamType::kScalar:

@@ -127,6 +127,10 @@ void MasterStation::set_teleop(const TeleopModes::Params& p) noexcept {
   log_.record(kEventTeleopSettings, p.motion_scale);
 }
 
+void MasterStation::swap_feedback(std::unique_ptr<Feedback>& next) noexcept {
+  feedback_.swap(next);
+}
+
 void MasterStation::command(std::int64_t k, bool blocked, std::uint32_t& events,
                             MasterPacket& cmd) noexcept {
   MasterSafety::begin_tick(safety_s_);

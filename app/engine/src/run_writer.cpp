@@ -67,6 +67,8 @@ const char* event_name(std::uint32_t kind) {
       return "aligned";
     case kEventTeleopSettings:
       return "teleop_settings";
+    case kEventParamsRetuned:
+      return "params_retuned";
     default:
       return link_event_name(kind) ? link_event_name(kind) : "event";
   }
@@ -100,6 +102,8 @@ const char* event_action(const SessionEventRecord& e) {
       return "following started (value: alignment angle, rad)";
     case kEventTeleopSettings:
       return "teleop modes changed at a tick boundary (value: motion scale)";
+    case kEventParamsRetuned:
+      return "live parameters changed at a tick boundary, state kept (value: keys changed)";
     case kEventLinkStale:
       return "zero force rendered, remote holds its reference";
     case kEventLinkStop:

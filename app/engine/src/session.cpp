@@ -1,5 +1,7 @@
 #include "teleop/engine/session.h"
 
+#include <utility>
+
 #include "teleop/engine/local_link.h"
 
 namespace teleop {
@@ -97,6 +99,32 @@ void Session::reset_safety() noexcept {
 void Session::set_teleop(const TeleopModes::Params& p) noexcept {
   log_.set_tick(next_tick_);
   master_.set_teleop(p);
+}
+
+bool Session::apply_retune(Retune& r) noexcept {
+  if (!r.live || r.applied || r.scenario.controller.plugin != scenario_.controller.plugin ||
+      r.scenario.feedback.plugin != scenario_.feedback.plugin)
+    return false;
+  RemoteEndpoint* remote = r.controller ? link_->in_process_endpoint() : nullptr;
+  if (r.controller && (remote == nullptr || !r.controller->take_state(remote->controller())))
+    return false;
+  if (r.feedback && !r.feedback->take_state(master_.feedback())) return false;
+  if (remote != nullptr) remote->swap_controller(r.controller);
+  if (r.feedback) master_.swap_feedback(r.feedback);
+  std::swap(scenario_, r.scenario);
+  log_.set_tick(next_tick_);
+  log_.record(kEventParamsRetuned, static_cast<double>(r.changed.size()), 0,
+              log_.add_text(r.summary.c_str()));
+  master_.raise_events(kEventParamsRetuned);
+  r.applied = true;
+  return true;
+}
+
+Retune Session::retune(const Scenario& edited, const BlockRegistry& registry,
+                       const std::string& resource_dir) {
+  Retune r = prepare_retune(scenario_, edited, registry, resource_dir);
+  if (r.live) apply_retune(r);
+  return r;
 }
 
 void Session::initial_record(TickRecord& out) const noexcept {

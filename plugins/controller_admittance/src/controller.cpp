@@ -41,6 +41,13 @@ void AdmittanceController::reset(const Pose& current) noexcept {
   held_ = {current.p, current.q, current.q.normalized().toRotationMatrix(), Vec3::Zero()};
 }
 
+void AdmittanceController::copy_state(const AdmittanceController& previous) noexcept {
+  filter_.copy_state(previous.filter_);
+  saturation_.copy_state(previous.saturation_);
+  p_c_ = previous.p_c_;
+  held_ = previous.held_;
+}
+
 void AdmittanceController::step(const ControllerInputs& in, ControllerOutputs& out) noexcept {
   held_.update(in, gravity_);
   const Mat3& R = held_.R;

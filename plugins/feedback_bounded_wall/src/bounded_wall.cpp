@@ -14,16 +14,17 @@ using TankParams = EnergyTank::Params;
 ParamFields<Params> fields() {
   return join<Params>({
       {
-          field("stiffness", "N/m", &Params::stiffness, 0.0, 1e5,
-                "Haptic stiffness K_h per device axis, on p_h - p_c (p_d - p_c at the bound)."),
-          field("damping", "N s/m", &Params::damping, 0.0, 1e3,
-                "Haptic damping D_h per device axis, on the admittance error rate."),
-          field("wall.stiffness", "N/m", &Params::wall_stiffness, 0.0, 1e5,
-                "Stiffness K_w of the virtual wall on p_h - p_d while the bound holds."),
-          field("wall.damping", "N s/m", &Params::wall_damping, 0.0, 1e3,
-                "Damping of the wall along its normal (stylus side)."),
-          field("device_force_limit", "N", &Params::device_force_limit, 0.0, 100.0,
-                "Peak rendered force; the output magnitude is scaled down to it."),
+          live(field("stiffness", "N/m", &Params::stiffness, 0.0, 1e5,
+                     "Haptic stiffness K_h per device axis, on p_h - p_c (p_d - p_c at the "
+                     "bound).")),
+          live(field("damping", "N s/m", &Params::damping, 0.0, 1e3,
+                     "Haptic damping D_h per device axis, on the admittance error rate.")),
+          live(field("wall.stiffness", "N/m", &Params::wall_stiffness, 0.0, 1e5,
+                     "Stiffness K_w of the virtual wall on p_h - p_d while the bound holds.")),
+          live(field("wall.damping", "N s/m", &Params::wall_damping, 0.0, 1e3,
+                     "Damping of the wall along its normal (stylus side).")),
+          live(field("device_force_limit", "N", &Params::device_force_limit, 0.0, 100.0,
+                     "Peak rendered force; the output magnitude is scaled down to it.")),
           field("tank.enabled", &Params::tank,
                 "Energy tank on the haptic port (logged as tank_J when set in the scenario)."),
       },
@@ -63,6 +64,12 @@ BoundedWallFeedback::BoundedWallFeedback(const Params& p) : params_(p), tank_(p.
 void BoundedWallFeedback::reset() noexcept {
   tank_.reset();
   have_last_ = false;
+}
+
+void BoundedWallFeedback::copy_state(const BoundedWallFeedback& previous) noexcept {
+  tank_.copy_state(previous.tank_);
+  last_p_h_ = previous.last_p_h_;
+  have_last_ = previous.have_last_;
 }
 
 void BoundedWallFeedback::step(const FeedbackInputs& in, FeedbackOutputs& out) noexcept {

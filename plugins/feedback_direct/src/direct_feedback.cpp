@@ -10,10 +10,10 @@ using Params = DirectFeedback::Params;
 
 ParamFields<Params> fields() {
   return {
-      field("scale", "", &Params::scale, 0.0, 100.0,
-            "Scale from the measured tool force to the rendered stylus force."),
-      field("force_limit", "N", &Params::force_limit, 0.0, 1e4,
-            "Largest rendered force magnitude; 0 means no limit besides the device's own."),
+      live(field("scale", "", &Params::scale, 0.0, 100.0,
+                 "Scale from the measured tool force to the rendered stylus force.")),
+      live(field("force_limit", "N", &Params::force_limit, 0.0, 1e4,
+                 "Largest rendered force magnitude; 0 means no limit besides the device's own.")),
   };
 }
 }  // namespace

@@ -20,14 +20,14 @@ using Params = MeasuredCoshFeedback::Params;
 
 ParamFields<Params> fields() {
   return {
-      field("max_expected_force", "N", &Params::max_expected_force, 1e-3, 1e4,
-            "Maximum expected contact force per end-effector axis (rendered as 4 N)."),
-      field("device_force_limit", "N", &Params::device_force_limit, 0.0, 100.0,
-            "Peak rendered force; the output magnitude is scaled down to it."),
+      live(field("max_expected_force", "N", &Params::max_expected_force, 1e-3, 1e4,
+                 "Maximum expected contact force per end-effector axis (rendered as 4 N).")),
+      live(field("device_force_limit", "N", &Params::device_force_limit, 0.0, 100.0,
+                 "Peak rendered force; the output magnitude is scaled down to it.")),
       choice_field("offset", &Params::keep_offset, {{"rescale", false}, {"keep", true}},
                    "cosh(0) = 1 handling: rescale to 0 at zero force, or keep above the deadband."),
-      field("deadband", "N", &Params::deadband, 0.0, 1e3,
-            "With offset 'keep': forces below this magnitude render nothing."),
+      live(field("deadband", "N", &Params::deadband, 0.0, 1e3,
+                 "With offset 'keep': forces below this magnitude render nothing.")),
   };
 }
 }  // namespace

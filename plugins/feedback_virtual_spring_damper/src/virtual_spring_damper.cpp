@@ -10,12 +10,12 @@ using Params = VirtualSpringDamperFeedback::Params;
 
 ParamFields<Params> fields() {
   return {
-      field("stiffness", "N/m", &Params::stiffness, 0.0, 1e5,
-            "Haptic stiffness K_h per device axis, acting on p_h - p_c."),
-      field("damping", "N s/m", &Params::damping, 0.0, 1e3,
-            "Haptic damping D_h per device axis, acting on the admittance error rate."),
-      field("device_force_limit", "N", &Params::device_force_limit, 0.0, 100.0,
-            "Peak rendered force; the output magnitude is scaled down to it."),
+      live(field("stiffness", "N/m", &Params::stiffness, 0.0, 1e5,
+                 "Haptic stiffness K_h per device axis, acting on p_h - p_c.")),
+      live(field("damping", "N s/m", &Params::damping, 0.0, 1e3,
+                 "Haptic damping D_h per device axis, acting on the admittance error rate.")),
+      live(field("device_force_limit", "N", &Params::device_force_limit, 0.0, 100.0,
+                 "Peak rendered force; the output magnitude is scaled down to it.")),
   };
 }
 }  // namespace

@@ -68,6 +68,7 @@ QJsonObject to_json(const BlockInfo& info) {
       for (const auto& x : s.choices) c.append(QString::fromStdString(x));
       p["choices"] = c;
     }
+    if (s.live) p["live"] = true;  // absent (false) for most: older metadata stays valid
     params.append(p);
   }
   o["parameters"] = params;
@@ -132,6 +133,7 @@ BlockInfo block_info_from_json(const QJsonObject& meta, int* api) {
     }
     for (const QJsonValue& c : p.value("choices").toArray())
       s.choices.push_back(c.toString().toStdString());
+    s.live = p.value("live").toBool(false);
     info.params.push_back(std::move(s));
   }
   const QJsonValue caps_v = meta.value("capabilities");

@@ -112,6 +112,15 @@ class Controller {
   /// Re-initialises the state so that p_c = p_d = p, q_c = q (called when teleoperation engages).
   virtual void reset(const Pose& current) noexcept = 0;
   virtual void step(const ControllerInputs& in, ControllerOutputs& out) noexcept = 0;
+  /// Live retune (Session::retune): this block, freshly built with new parameters, takes over
+  /// the run-time state of `previous`, the running block of the same plugin, so that the run
+  /// goes on where it was. Called between two ticks: noexcept, no allocation. Returns false
+  /// when it cannot (another type, or a block without live parameters): the session rebuilds.
+  /// Implement it with RetunableBlock.
+  virtual bool take_state(const Controller& previous) noexcept {
+    (void)previous;
+    return false;
+  }
 };
 
 // ------------------------------------------------------------------------------------------------
@@ -165,6 +174,31 @@ class Feedback {
   virtual ~Feedback() = default;
   virtual void reset() noexcept {}
   virtual void step(const FeedbackInputs& in, FeedbackOutputs& out) noexcept = 0;
+  /// Live retune: as Controller::take_state.
+  virtual bool take_state(const Feedback& previous) noexcept {
+    (void)previous;
+    return false;
+  }
+};
+
+// ------------------------------------------------------------------------------------------------
+/// The generic half of a live retune for a block class `Derived` deriving from `Base`
+/// (Controller or Feedback): take_state() accepts a previous block of the same class and calls
+/// `Derived::copy_state(const Derived&) noexcept`, which copies the run-time state (filter
+/// states, latches, tank level) and nothing derived from the parameters. A block without
+/// run-time state declares no copy_state(). Usage:
+///   class MyFeedback final : public RetunableBlock<MyFeedback, Feedback> { ... };
+template <class Derived, class Base>
+class RetunableBlock : public Base {
+ public:
+  bool take_state(const Base& previous) noexcept override {
+    const auto* same = dynamic_cast<const Derived*>(&previous);
+    if (same == nullptr) return false;
+    if constexpr (requires(Derived & d, const Derived& o) { d.copy_state(o); }) {
+      static_cast<Derived*>(this)->copy_state(*same);
+    }
+    return true;
+  }
 };
 
 // ------------------------------------------------------------------------------------------------

@@ -38,6 +38,9 @@ struct ParamSpec {
   std::string default_text;             ///< default for string/path types
   std::string description;              ///< one sentence, used for tooltips and docs
   std::vector<std::string> choices;     ///< allowed values of a string parameter (empty: any)
+  /// True when a running session may take a new value between two ticks without a rebuild
+  /// (Session::retune; gains and thresholds): the block keeps its state (docs/architecture.md).
+  bool live = false;
 
   /// Number of numeric elements this type holds (1, 3, 9; 0 for text types).
   int element_count() const noexcept;
@@ -52,6 +55,9 @@ struct ParamValue {
   std::vector<double> numbers;
   std::string text;
 };
+
+/// Same type, numbers and text (what a retune compares to find the changed keys).
+bool operator==(const ParamValue& a, const ParamValue& b);
 
 /// Raised by configure()/validation with a message meant for the user.
 class ConfigError : public std::runtime_error {

@@ -164,6 +164,14 @@ ParamField<P> choice_field(std::string name, T P::*member,
           }};
 }
 
+/// `f` marked live (ParamSpec::live): a running session may change it between two ticks.
+///   live(field("stiffness", "N/m", &Params::stiffness, 0.0, 1e5, "Haptic stiffness."))
+template <class P>
+ParamField<P> live(ParamField<P> f) {
+  f.spec.live = true;
+  return f;
+}
+
 /// The fields of the `member` struct of Outer, as fields of Outer (same names and specs).
 template <class Outer, class Inner>
 ParamFields<Outer> nested(Inner Outer::*member, const ParamFields<Inner>& inner) {

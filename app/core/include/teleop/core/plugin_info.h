@@ -25,7 +25,8 @@ BlockKind block_kind_from_string(const std::string& s);
 /// 2: Device::error_text() and Device::live().
 /// 3: FeedbackInputs p_d/saturated, FeedbackOutputs energy_tank_J (scenario D), capabilities,
 ///    transport plugins.
-inline constexpr int kBlockApiVersion = 3;
+/// 4: Controller::take_state / Feedback::take_state (live retune), ParamSpec::live.
+inline constexpr int kBlockApiVersion = 4;
 
 /// Identity and parameter table of one block implementation. The members left out of a
 /// designated initializer ({.id = ..., .params = ...}) are empty (the `{}`s keep

@@ -37,6 +37,7 @@ class LocalLink final : public RemoteLink {
   const char* name() const noexcept override { return "local"; }
   /// The remote side this link steps.
   const RemoteEndpoint& endpoint() const noexcept { return *endpoint_; }
+  RemoteEndpoint* in_process_endpoint() noexcept override { return endpoint_.get(); }
 
  private:
   std::unique_ptr<RemoteEndpoint> endpoint_;

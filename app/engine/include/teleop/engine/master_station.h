@@ -75,6 +75,11 @@ class MasterStation {
   void reset_safety() noexcept;
   /// Replaces the teleop modes between two ticks (see Session::set_teleop).
   void set_teleop(const TeleopModes::Params& p) noexcept;
+  /// Swaps `next` (a feedback that already took this one's state, Feedback::take_state) in
+  /// between two ticks; `next` then holds the replaced one. No allocation.
+  void swap_feedback(std::unique_ptr<Feedback>& next) noexcept;
+  /// Raises event `bits` in the next tick's record (Session::apply_retune).
+  void raise_events(std::uint32_t bits) noexcept { pending_events_ |= bits; }
 
   /// True when the last command was engaged.
   bool engaged() const noexcept { return engaged_; }
@@ -85,6 +90,8 @@ class MasterStation {
   const ControllerOutputs& ctrl() const noexcept { return ctrl_; }
   /// The device (live(), force_limit(), intended_strokes(), traits()).
   const Device& device() const noexcept { return *device_; }
+  /// The force-feedback strategy in use.
+  const Feedback& feedback() const noexcept { return *feedback_; }
 
   const SafetySupervisor::Params& safety_params() const noexcept { return safety_p_; }
   const MasterSafety::State& safety_state() const noexcept { return safety_s_; }

@@ -36,6 +36,11 @@ class RemoteEndpoint {
   /// Non-finite or out-of-range packets are dropped (counted in bad_packets()).
   void step(std::int64_t tick, const MasterPacket* cmd, RemotePacket& out) noexcept;
 
+  /// The interaction controller in use.
+  const Controller& controller() const noexcept { return *controller_; }
+  /// Swaps `next` (a controller that already took this one's state, Controller::take_state)
+  /// in between two ticks; `next` then holds the replaced one. No allocation.
+  void swap_controller(std::unique_ptr<Controller>& next) noexcept { controller_.swap(next); }
   /// Master packets dropped as implausible.
   std::int64_t bad_packets() const noexcept { return bad_; }
   /// True while in controlled stop (until the master re-engages).

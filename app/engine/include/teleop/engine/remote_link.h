@@ -18,6 +18,7 @@ namespace teleop {
 
 struct Scenario;
 class BlockRegistry;
+class RemoteEndpoint;
 
 /// Master -> remote, once per master tick.
 struct MasterPacket {
@@ -107,6 +108,9 @@ class RemoteLink {
   /// authenticated"); "" in process. Call from the thread that created the link, before or
   /// between ticks.
   virtual std::string peer() const { return {}; }
+  /// The remote endpoint when it runs in this process (`local`), for a live retune of its
+  /// controller between two ticks; nullptr when it runs elsewhere (dds: teleop-remote).
+  virtual RemoteEndpoint* in_process_endpoint() noexcept { return nullptr; }
 };
 
 /// Parameter table of the `transport:` scenario section (plugin, channel emulation, dds).

@@ -19,6 +19,7 @@
 #include "teleop/engine/metrics.h"
 #include "teleop/engine/registry.h"
 #include "teleop/engine/remote_link.h"
+#include "teleop/engine/retune.h"
 #include "teleop/engine/scenario.h"
 #include "teleop/engine/tick_record.h"
 
@@ -83,6 +84,18 @@ class Session {
   /// re-anchors the scale and locks at the current pose (no jump) and logs a teleop_settings
   /// event (value: the motion scale) on the next tick.
   void set_teleop(const TeleopModes::Params& p) noexcept;
+  /// Takes a live parameter change (prepare_retune() against scenario()) between two ticks:
+  /// the new controller and feedback take the running blocks' state and replace them, time,
+  /// the other blocks and the recording go on, scenario() becomes the edited one, and a
+  /// params_retuned event (value: the number of keys, text: the keys) is logged at the next
+  /// tick. `r` then holds the replaced blocks and scenario (destroy them off the loop thread
+  /// when it matters). Returns false and changes nothing when `r` is not live or its blocks do
+  /// not fit the running ones, or it was applied already. noexcept, no allocation.
+  bool apply_retune(Retune& r) noexcept;
+  /// prepare_retune(scenario(), edited, ...) and, when live, apply_retune(): for tests and
+  /// headless use on the thread that ticks. Throws ScenarioError like prepare_retune().
+  Retune retune(const Scenario& edited, const BlockRegistry& registry,
+                const std::string& resource_dir = "");
   /// A record of the state before the first tick (the robot's initial pose and joints, zero
   /// forces), for views shown before the run starts.
   void initial_record(TickRecord& out) const noexcept;

@@ -51,6 +51,7 @@ struct TickRecord {
 /// Session-level bits of TickRecord::events (above the RemoteEvent bits; 14 and 15 are taken
 /// from the top of the RemoteEvent range, which uses bits 0..3).
 enum SessionEvent : std::uint32_t {
+  kEventParamsRetuned = 1u << 13,    ///< live parameters changed at a tick boundary (retune)
   kEventAligned = 1u << 14,          ///< the alignment gate opened: following started
   kEventTeleopSettings = 1u << 15,   ///< the teleop modes changed at run time (set_teleop)
   kEventSafetyStop = 1u << 16,       ///< protective stop latched (force limit or F/T fault)

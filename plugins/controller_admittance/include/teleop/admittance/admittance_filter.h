@@ -46,6 +46,11 @@ class AdmittanceFilter {
 
   /// Sets e = e' = 0.
   void reset() noexcept;
+  /// Takes e and e' of `previous` (a live retune keeps the filter state).
+  void copy_state(const AdmittanceFilter& previous) noexcept {
+    e_ = previous.e_;
+    e_rate_ = previous.e_rate_;
+  }
   /// Advances one sample with the force held constant over it (zero-order hold).
   void step(const Inputs& in, Outputs& out) noexcept;
 

@@ -28,7 +28,8 @@ std::unique_ptr<teleop::Controller> make_controller(const ParamValues& values,
                                                     const BlockContext& ctx);
 
 /// The composed controller; step() is allocation-free.
-class AdmittanceController final : public teleop::Controller {
+class AdmittanceController final
+    : public teleop::RetunableBlock<AdmittanceController, teleop::Controller> {
  public:
   /// Builds the three blocks from fully resolved, validated values.
   AdmittanceController(const ParamValues& resolved, const BlockContext& ctx);
@@ -37,6 +38,9 @@ class AdmittanceController final : public teleop::Controller {
   void reset(const Pose& current) noexcept override;
   /// One control tick. Non-finite inputs are replaced by the last finite ones.
   void step(const ControllerInputs& in, ControllerOutputs& out) noexcept override;
+  /// Live retune: takes the filter state, the saturation latches, p_c and the held inputs of
+  /// `previous`; the gains and everything derived from them stay this block's own.
+  void copy_state(const AdmittanceController& previous) noexcept;
 
   /// The admittance filter (for tests and diagnostics).
   const AdmittanceFilter& filter() const noexcept { return filter_; }

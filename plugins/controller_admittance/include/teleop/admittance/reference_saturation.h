@@ -69,6 +69,9 @@ class ReferenceSaturation {
 
   /// Releases every axis.
   void reset() noexcept;
+  /// Takes the latches of `previous` (a live retune): a latched axis keeps its limit p_bar, the
+  /// new f_th and K_eq apply from its next activation on.
+  void copy_state(const ReferenceSaturation& previous) noexcept { axes_ = previous.axes_; }
   /// Computes p_d for this tick and updates the latch state.
   void step(const Inputs& in, Outputs& out) noexcept;
 

@@ -28,7 +28,8 @@ teleop::BlockInfo block_info();
 std::unique_ptr<teleop::Feedback> make_feedback(const ParamValues& values, const BlockContext& ctx);
 
 /// The bounded-wall feedback; step() is allocation-free.
-class BoundedWallFeedback final : public teleop::Feedback {
+class BoundedWallFeedback final
+    : public teleop::RetunableBlock<BoundedWallFeedback, teleop::Feedback> {
  public:
   /// Immutable parameters (diagonals in the device frame H_b).
   struct Params {
@@ -47,6 +48,9 @@ class BoundedWallFeedback final : public teleop::Feedback {
   void reset() noexcept override;
   /// Renders the spring-damper, the wall while saturated, clamped and tank-limited.
   void step(const FeedbackInputs& in, FeedbackOutputs& out) noexcept override;
+  /// Live retune: takes the tank level and the velocity estimate of `previous` (the tank's
+  /// own parameters are not live, so the level stays within its capacity).
+  void copy_state(const BoundedWallFeedback& previous) noexcept;
 
  private:
   Params params_;

@@ -25,6 +25,8 @@ class EnergyTank {
   explicit EnergyTank(const Params& p);
   /// T = initial.
   void reset() noexcept;
+  /// Takes the level of `previous` (a live retune of the feedback around it).
+  void copy_state(const EnergyTank& previous) noexcept { level_ = previous.level_; }
   /// Books one tick: scales `force` down if it would deliver more than the tank holds, returns
   /// true when it did. `velocity` is the port velocity, `dt` the tick (s). Allocation-free.
   bool pass(Vec3& force, const Vec3& velocity, double dt) noexcept;

@@ -18,7 +18,7 @@ BlockInfo block_info();
 std::unique_ptr<Feedback> make_feedback(const ParamValues& values, const BlockContext& ctx);
 
 /// The direct force feedback; step() is allocation-free.
-class DirectFeedback final : public Feedback {
+class DirectFeedback final : public RetunableBlock<DirectFeedback, Feedback> {
  public:
   /// Immutable parameters.
   struct Params {

@@ -26,7 +26,8 @@ teleop::BlockInfo block_info();
 std::unique_ptr<teleop::Feedback> make_feedback(const ParamValues& values, const BlockContext& ctx);
 
 /// The measured-force cosh mapping; step() is allocation-free.
-class MeasuredCoshFeedback final : public teleop::Feedback {
+class MeasuredCoshFeedback final
+    : public teleop::RetunableBlock<MeasuredCoshFeedback, teleop::Feedback> {
  public:
   /// Immutable parameters.
   struct Params {

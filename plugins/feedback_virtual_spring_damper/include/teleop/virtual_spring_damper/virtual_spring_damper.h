@@ -24,7 +24,8 @@ teleop::BlockInfo block_info();
 std::unique_ptr<teleop::Feedback> make_feedback(const ParamValues& values, const BlockContext& ctx);
 
 /// The virtual spring-damper; step() is allocation-free.
-class VirtualSpringDamperFeedback final : public teleop::Feedback {
+class VirtualSpringDamperFeedback final
+    : public teleop::RetunableBlock<VirtualSpringDamperFeedback, teleop::Feedback> {
  public:
   /// Immutable parameters (diagonals in the device frame H_b).
   struct Params {

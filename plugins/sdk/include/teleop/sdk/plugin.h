@@ -64,11 +64,11 @@ class TransportPlugin {
 
 // The IIDs carry the block API version (teleop::kBlockApiVersion); the loader compares them
 // with the metadata before it instantiates anything.
-#define TELEOP_DEVICE_PLUGIN_IID "org.teleop-console.DevicePlugin/3"
-#define TELEOP_CONTROLLER_PLUGIN_IID "org.teleop-console.ControllerPlugin/3"
-#define TELEOP_FEEDBACK_PLUGIN_IID "org.teleop-console.FeedbackPlugin/3"
-#define TELEOP_REMOTE_PLUGIN_IID "org.teleop-console.RemotePlugin/3"
-#define TELEOP_TRANSPORT_PLUGIN_IID "org.teleop-console.TransportPlugin/3"
+#define TELEOP_DEVICE_PLUGIN_IID "org.teleop-console.DevicePlugin/4"
+#define TELEOP_CONTROLLER_PLUGIN_IID "org.teleop-console.ControllerPlugin/4"
+#define TELEOP_FEEDBACK_PLUGIN_IID "org.teleop-console.FeedbackPlugin/4"
+#define TELEOP_REMOTE_PLUGIN_IID "org.teleop-console.RemotePlugin/4"
+#define TELEOP_TRANSPORT_PLUGIN_IID "org.teleop-console.TransportPlugin/4"
 
 Q_DECLARE_INTERFACE(teleop::sdk::DevicePlugin, TELEOP_DEVICE_PLUGIN_IID)
 Q_DECLARE_INTERFACE(teleop::sdk::ControllerPlugin, TELEOP_CONTROLLER_PLUGIN_IID)
@@ -76,6 +76,6 @@ Q_DECLARE_INTERFACE(teleop::sdk::FeedbackPlugin, TELEOP_FEEDBACK_PLUGIN_IID)
 Q_DECLARE_INTERFACE(teleop::sdk::RemotePlugin, TELEOP_REMOTE_PLUGIN_IID)
 Q_DECLARE_INTERFACE(teleop::sdk::TransportPlugin, TELEOP_TRANSPORT_PLUGIN_IID)
 
-static_assert(std::string_view(TELEOP_CONTROLLER_PLUGIN_IID).ends_with("/3") &&
-                  teleop::kBlockApiVersion == 3,
+static_assert(std::string_view(TELEOP_CONTROLLER_PLUGIN_IID).ends_with("/4") &&
+                  teleop::kBlockApiVersion == 4,
               "bump the IIDs together with teleop::kBlockApiVersion");
