@@ -49,6 +49,9 @@ void LoopRunner::reconfigure(std::unique_ptr<Session> s) {
 void LoopRunner::set_running(bool r) { push({r ? Cmd::kRun : Cmd::kPause, nullptr}); }
 void LoopRunner::step() { push({Cmd::kStep, nullptr}); }
 void LoopRunner::set_teleop(const TeleopModes::Params& p) { push({Cmd::kTeleop, nullptr, p}); }
+void LoopRunner::retune(std::unique_ptr<Retune> r) {
+  push({Cmd::kRetune, nullptr, {}, std::move(r)});
+}
 
 void LoopRunner::publish(const TickRecord& r) {
   if (!ring_->push(r)) dropped_.fetch_add(1, std::memory_order_relaxed);
@@ -94,6 +97,9 @@ bool LoopRunner::handle(Command& c) {
       break;
     case Cmd::kTeleop:
       if (session_) session_->set_teleop(c.teleop);
+      break;
+    case Cmd::kRetune:
+      if (!session_ || !session_->apply_retune(*c.retune)) retunes_refused_.fetch_add(1);
       break;
   }
   if (!running_.load() && pacer_) {

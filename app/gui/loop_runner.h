@@ -48,6 +48,11 @@ class LoopRunner {
   void step();
   /// Replaces the session's teleop modes at the next tick boundary (Session::set_teleop).
   void set_teleop(const TeleopModes::Params& p);
+  /// Swaps a live parameter change in at the next tick boundary (Session::apply_retune); the
+  /// replaced blocks are destroyed on the loop thread between ticks, like a replaced session.
+  void retune(std::unique_ptr<Retune> r);
+  /// Live retunes the session refused (its blocks did not fit: a programming error).
+  int retunes_refused() const { return retunes_refused_.load(); }
 
   /// The published records (GUI thread pops).
   TickRing& ring() { return *ring_; }
@@ -71,11 +76,12 @@ class LoopRunner {
   std::string scheduling_note() const;
 
  private:
-  enum class Cmd { kLoad, kReconfigure, kRun, kPause, kStep, kTeleop, kQuit };
+  enum class Cmd { kLoad, kReconfigure, kRun, kPause, kStep, kTeleop, kRetune, kQuit };
   struct Command {
     Cmd cmd;
     std::unique_ptr<Session> session;
     TeleopModes::Params teleop{};
+    std::unique_ptr<Retune> retune{};
   };
   void push(Command c);
   void thread_main();
@@ -106,6 +112,7 @@ class LoopRunner {
   std::atomic<std::int64_t> dropped_{0};
   std::atomic<int> outcome_{0};
   std::atomic<int> generation_{0};
+  std::atomic<int> retunes_refused_{0};
   mutable std::mutex note_mutex_;
   std::string sched_note_;
 };

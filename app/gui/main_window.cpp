@@ -349,13 +349,37 @@ bool MainWindow::apply_parameters() {
     return false;
   }
   sc.teleop = teleop_values(teleop_->params());  // keep the run-time teleop modes
+  auto refuse = [this](const std::exception& e) {
+    last_error_ = QString::fromUtf8(e.what());
+    params_->show_status(tr("Refused: %1").arg(last_error_), true);
+    return false;
+  };
+  // Live keys only (gains, thresholds): new blocks swapped in at a tick boundary, no replay.
+  std::unique_ptr<Retune> retune;
+  try {
+    retune = std::make_unique<Retune>(
+        prepare_retune(scenario_, sc, registry_, resource_dir_.toStdString()));
+  } catch (const std::exception& e) {
+    return refuse(e);
+  }
+  last_error_.clear();
+  if (retune->changed.empty()) {
+    params_->show_status(tr("Nothing changed."), false);
+    return true;
+  }
+  if (retune->live) {
+    retune_keys_ = QString::fromStdString(retune->summary);
+    runner_->retune(std::move(retune));
+    scenario_ = sc;
+    params_->show_status(tr("Applying live at the next tick boundary: %1").arg(retune_keys_),
+                         false);
+    return true;
+  }
   std::unique_ptr<Session> session;
   try {
     session = make_session(sc);
   } catch (const std::exception& e) {
-    last_error_ = QString::fromUtf8(e.what());
-    params_->show_status(tr("Refused: %1").arg(last_error_), true);
-    return false;
+    return refuse(e);
   }
   const bool remote_changed = sc.remote.plugin != scenario_.remote.plugin;
   // The episode's scenario_yaml would no longer describe the run: finalize it.
@@ -364,10 +388,10 @@ bool MainWindow::apply_parameters() {
   scenario_ = sc;
   if (remote_changed) scene_->set_scenario(sc, registry_, resource_dir_);
   update_device_panel(sc);
-  last_error_.clear();
-  params_->show_status(
-      tr("Applied at the tick boundary after t = %1 s.").arg(runner_->sim_time(), 0, 'f', 3),
-      false);
+  params_->show_status(tr("Rebuilt at the tick boundary after t = %1 s, replayed from t = 0: %2.")
+                           .arg(runner_->sim_time(), 0, 'f', 3)
+                           .arg(QString::fromStdString(retune->reason)),
+                       false);
   return true;
 }
 
@@ -396,6 +420,11 @@ void MainWindow::drain() {
     if (r.events & kEventSafetyStop) safety_latched_ = true;
     if (const QString m = safety_event_text(r.events, r.t); !m.isEmpty())  // safety events
       statusBar()->showMessage(m, 8000);
+    if (r.events & kEventParamsRetuned) {
+      const QString m = tr("Applied live at t = %1 s: %2").arg(r.t, 0, 'f', 3).arg(retune_keys_);
+      params_->show_status(m, false);
+      statusBar()->showMessage(m, 8000);
+    }
     last_ = r;
     any = true;
   }

@@ -146,6 +146,7 @@ class MainWindow : public QMainWindow {
   bool has_scenario_ = false;
   QString scenario_path_;
   QString last_error_;
+  QString retune_keys_;  ///< the keys of the live retune in flight, for the status
   QString resource_dir_;
 
   SceneView* scene_ = nullptr;

@@ -15,6 +15,9 @@ namespace teleop::gui {
 
 namespace {
 
+// Appended to a live parameter's name in the editor.
+const QString kLiveMark = QStringLiteral(" ⚡");
+
 QString range_text(const ParamSpec& s) {
   if (!s.choices.empty()) {
     QStringList c;
@@ -34,6 +37,7 @@ QString tooltip(const ParamSpec& s) {
                        QString::fromStdString(s.description).toHtmlEscaped());
   if (!s.unit.empty()) t += QStringLiteral("<br>unit: ") + QString::fromStdString(s.unit);
   if (const QString r = range_text(s); !r.isEmpty()) t += QStringLiteral("<br>range: ") + r;
+  if (s.live) t += QStringLiteral("<br><i>applies live: no rebuild, the run goes on</i>");
   return t;
 }
 
@@ -258,7 +262,8 @@ void ParamsPanel::rebuild(Section& s, const std::string& plugin, const ParamValu
     }
     ed.widget->setToolTip(tooltip(spec));
     ed.item = new QTreeWidgetItem(s.tree);
-    ed.item->setText(0, QString::fromStdString(spec.name));
+    // A live parameter (ParamSpec::live) applies at the next tick without a rebuild.
+    ed.item->setText(0, QString::fromStdString(spec.name) + (spec.live ? kLiveMark : QString()));
     ed.item->setText(2, QString::fromStdString(spec.unit));
     for (int c = 0; c < 3; ++c) ed.item->setToolTip(c, tooltip(spec));
     s.tree->setItemWidget(ed.item, 1, ed.widget);
@@ -337,6 +342,11 @@ bool ParamsPanel::set_value_text(const QString& key, const QString& text) {
   return true;
 }
 
+bool ParamsPanel::marked_live(const QString& key) const {
+  const Editor* ed = find(key);
+  return ed && ed->item->text(0).endsWith(kLiveMark);
+}
+
 QString ParamsPanel::inline_error(const QString& key) const {
   const Editor* ed = find(key);
   return ed && !ed->error_item->isHidden() ? ed->error_item->text(0) : QString();
@@ -346,6 +356,8 @@ QString ParamsPanel::value_text(const QString& key) const {
   const Editor* ed = find(key);
   return ed ? ed->text() : QString();
 }
+
+QString ParamsPanel::status_text() const { return status_->text(); }
 
 void ParamsPanel::show_status(const QString& text, bool error) {
   status_->setText(text);

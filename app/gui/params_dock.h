@@ -33,6 +33,10 @@ class ParamsPanel : public QWidget {
   bool set_value_text(const QString& section_key, const QString& text);
   /// The reason shown inline under `section_key`'s row ("" when the value is valid).
   QString inline_error(const QString& section_key) const;
+  /// True when `section_key`'s row carries the "applies live" mark (ParamSpec::live).
+  bool marked_live(const QString& section_key) const;
+  /// The status line under the editor (the outcome of the last apply).
+  QString status_text() const;
   /// The value text shown for `section_key` ("" when there is no such key).
   QString value_text(const QString& section_key) const;
   /// Shows the outcome of the last apply.

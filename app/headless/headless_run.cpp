@@ -180,7 +180,8 @@ void print_table(const std::string& title, const std::string& intro, const Param
       range = format_double(s.min) + " .. " + format_double(s.max);
     }
     std::printf("| `%s` | %s | %s | %s | %s | %s |\n", s.name.c_str(), to_string(s.type),
-                s.unit.c_str(), def.c_str(), range.c_str(), s.description.c_str());
+                s.unit.c_str(), def.c_str(), range.c_str(),
+                (s.description + (s.live ? " *Applies live.*" : "")).c_str());
   }
 }
 }  // namespace

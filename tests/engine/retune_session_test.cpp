@@ -263,7 +263,10 @@ TEST(Retune, EventIsWrittenToEventsJsonl) {
   ASSERT_FALSE(found.empty());
   EXPECT_NE(found.find("\"tick\": 1000,"), std::string::npos) << found;
   EXPECT_NE(found.find("\"value\": 2,"), std::string::npos) << found;
-  EXPECT_NE(found.find("controller.stiffness, feedback.damping"), std::string::npos) << found;
+  EXPECT_NE(found.find("\"message\": \"controller.stiffness = [800, 800, 800]; "
+                       "feedback.damping = [3, 3, 3]\""),
+            std::string::npos)
+      << found;
 }
 
 }  // namespace

@@ -21,6 +21,9 @@ target_link_libraries(test_gui PRIVATE teleop-gui Qt6::Test)
 # The operator's console (#22): autoscale, editor, alignment gate, run-time modes, menus.
 add_executable(test_gui_console test_gui_console.cpp)
 target_link_libraries(test_gui_console PRIVATE teleop-gui Qt6::Test)
+# Live parameters at a tick boundary (#18): Apply without a rebuild, and when it rebuilds.
+add_executable(test_gui_live test_gui_live.cpp)
+target_link_libraries(test_gui_live PRIVATE teleop-gui Qt6::Test)
 # Recording from the GUI and the episode timeline (issue 8); checks the file with python3-h5py.
 add_executable(test_gui_recording test_gui_recording.cpp)
 target_link_libraries(test_gui_recording PRIVATE teleop-gui Qt6::Test)
@@ -37,6 +40,11 @@ add_test(NAME gui.MainWindow
 teleop_test_timeout(180 gui.MainWindow)
 set_tests_properties(gui.MainWindow PROPERTIES LABELS gui
   ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-config")
+add_test(NAME gui.LiveApply
+         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_gui_live>)
+teleop_test_timeout(120 gui.LiveApply)
+set_tests_properties(gui.LiveApply PROPERTIES LABELS gui
+  ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-live;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-live-config")
 add_test(NAME gui.Console
          COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_gui_console>)
 set_tests_properties(gui.Console PROPERTIES LABELS gui

@@ -37,6 +37,22 @@ bool is_live(const std::string& key, const Scenario& sc, const BlockRegistry& re
 
 bool starts_with(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
 
+// "600", "[600, 600, 600]", "keep": a value as the event's text shows it.
+std::string value_text(const ParamValue& v) {
+  if (v.numbers.empty()) return v.text;
+  std::string out;
+  for (double x : v.numbers) out += (out.empty() ? "" : ", ") + format_double(x);
+  return v.numbers.size() > 1 ? "[" + out + "]" : out;
+}
+
+// The value of `key` ("controller.stiffness") in `sc`, as text.
+std::string value_text(const Scenario& sc, const std::string& key) {
+  const bool controller = starts_with(key, "controller.");
+  const ParamValues& values = controller ? sc.controller.values : sc.feedback.values;
+  const std::string name = key.substr(key.find('.') + 1);
+  return values.contains(name) ? value_text(values.get(name)) : "?";
+}
+
 }  // namespace
 
 std::vector<std::string> changed_keys(const Scenario& a, const Scenario& b) {
@@ -90,7 +106,7 @@ Retune prepare_retune(const Scenario& running, const Scenario& edited,
       r.feedback = detail::create_block<FeedbackFactoryFn>(edited, registry, BlockKind::kFeedback,
                                                            edited.feedback, ctx);
     }
-    r.summary += (r.summary.empty() ? "" : ", ") + key;
+    r.summary += (r.summary.empty() ? "" : "; ") + key + " = " + value_text(edited, key);
   }
   r.live = !r.changed.empty();
   r.scenario = edited;

@@ -186,7 +186,7 @@ class Feedback {
 /// (Controller or Feedback): take_state() accepts a previous block of the same class and calls
 /// `Derived::copy_state(const Derived&) noexcept`, which copies the run-time state (filter
 /// states, latches, tank level) and nothing derived from the parameters. A block without
-/// run-time state declares no copy_state(). Usage:
+/// run-time state declares no copy_state(). (blocks.h stays C++17: sim/ includes it.) Usage:
 ///   class MyFeedback final : public RetunableBlock<MyFeedback, Feedback> { ... };
 template <class Derived, class Base>
 class RetunableBlock : public Base {
@@ -194,11 +194,11 @@ class RetunableBlock : public Base {
   bool take_state(const Base& previous) noexcept override {
     const auto* same = dynamic_cast<const Derived*>(&previous);
     if (same == nullptr) return false;
-    if constexpr (requires(Derived & d, const Derived& o) { d.copy_state(o); }) {
-      static_cast<Derived*>(this)->copy_state(*same);
-    }
+    static_cast<Derived*>(this)->copy_state(*same);  // Derived's own, or the no-op below
     return true;
   }
+  /// A block without run-time state has nothing to copy; a block with state hides this.
+  void copy_state(const Derived& /*previous*/) noexcept {}
 };
 
 // ------------------------------------------------------------------------------------------------

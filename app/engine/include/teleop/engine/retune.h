@@ -30,7 +30,9 @@ struct Retune {
   /// apply_retune() they hold the replaced ones, to be destroyed by the caller.
   std::unique_ptr<Controller> controller;
   std::unique_ptr<Feedback> feedback;
-  /// The changed keys as one line, the text of the params_retuned event.
+  /// The changed keys and their new values as one line ("controller.stiffness = [600, 600,
+  /// 600]; feedback.damping = [3, 3, 3]"), the text of the params_retuned event (kept up to
+  /// EventLog::kTextLength - 1 bytes).
   std::string summary;
 };
 
