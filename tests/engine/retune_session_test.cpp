@@ -181,6 +181,29 @@ TEST(Retune, ControllerKeysRebuildWhenTheRemoteIsAnotherProcess) {
   EXPECT_TRUE(prepare_retune(running, edited, reg).live);
 }
 
+// A plugin that marks a key live but cannot take a previous block's state (no RetunableBlock)
+// gets a rebuild, not a change the loop would refuse.
+TEST(Retune, PluginWithoutTakeStateRebuilds) {
+  struct Plain final : Controller {
+    void reset(const Pose&) noexcept override {}
+    void step(const ControllerInputs&, ControllerOutputs&) noexcept override {}
+  };
+  BlockRegistry reg = rig_registry();
+  BlockInfo info = reg.find(BlockKind::kController, "admittance")->info;
+  info.id = "plain";
+  reg.add(info, ControllerFactoryFn([](const ParamValues&, const BlockContext&) {
+            return std::unique_ptr<Controller>(std::make_unique<Plain>());
+          }));
+  Scenario running = rig(reg);
+  running.controller.plugin = "plain";
+  Scenario edited = running;
+  edited.controller.values.set_vec3("stiffness", Vec3::Constant(800.0));
+  const Retune r = prepare_retune(running, edited, reg);
+  EXPECT_FALSE(r.live);
+  EXPECT_EQ(r.reason, "the plugin cannot take new parameters while running");
+  EXPECT_FALSE(r.controller);
+}
+
 // A value the block rejects is refused with the key named; the run goes on as before.
 TEST(Retune, InvalidValueIsRefusedNamingTheKey) {
   const BlockRegistry reg = rig_registry();

@@ -108,6 +108,15 @@ Retune prepare_retune(const Scenario& running, const Scenario& edited,
     }
     r.summary += (r.summary.empty() ? "" : "; ") + key + " = " + value_text(edited, key);
   }
+  // A plugin that marks keys live without implementing take_state (RetunableBlock) refuses
+  // even its own state: rebuild instead of sending the loop a change it cannot take.
+  if ((r.controller && !r.controller->take_state(*r.controller)) ||
+      (r.feedback && !r.feedback->take_state(*r.feedback))) {
+    r.reason = "the plugin cannot take new parameters while running";
+    r.controller.reset();
+    r.feedback.reset();
+    return r;
+  }
   r.live = !r.changed.empty();
   r.scenario = edited;
   return r;

@@ -12,14 +12,14 @@ using Params = AdmittanceFilter::Params;
 
 ParamFields<Params> fields() {
   return {
-      live(field("mass", "kg", &Params::mass, 1e-3, 1e4,
-                 "Admittance virtual mass M_d per end-effector axis.")),
-      live(field("damping", "N s/m", &Params::damping, 0.0, 1e6,
-                 "Admittance damping K_D per end-effector axis (critical: 2 sqrt(K_P M_d)).")),
-      live(field("stiffness", "N/m", &Params::stiffness, 0.0, 1e7,
-                 "Admittance stiffness K_P per end-effector axis.")),
-      live(field("desired_force", "N", &Params::desired_force, -1e3, 1e3,
-                 "Desired exerted force f_d in the end-effector frame (0: pure compliance).")),
+      field("mass", "kg", &Params::mass, 1e-3, 1e4,
+            "Admittance virtual mass M_d per end-effector axis."),
+      field("damping", "N s/m", &Params::damping, 0.0, 1e6,
+            "Admittance damping K_D per end-effector axis (critical: 2 sqrt(K_P M_d))."),
+      field("stiffness", "N/m", &Params::stiffness, 0.0, 1e7,
+            "Admittance stiffness K_P per end-effector axis."),
+      field("desired_force", "N", &Params::desired_force, -1e3, 1e3,
+            "Desired exerted force f_d in the end-effector frame (0: pure compliance)."),
   };
 }
 }  // namespace

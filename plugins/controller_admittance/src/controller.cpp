@@ -3,6 +3,18 @@
 namespace teleop::admittance {
 
 namespace {
+// The keys this controller takes while running (copy_state keeps its state). They are marked
+// here, not in the sub-blocks' rows: estimated_bound shares the admittance filter's table and
+// does not take new parameters while running.
+const char* const kLiveKeys[] = {"mass",
+                                 "damping",
+                                 "stiffness",
+                                 "desired_force",
+                                 "saturation.threshold",
+                                 "saturation.env_stiffness",
+                                 "saturation.release_fraction",
+                                 "saturation.release_hold"};
+
 double period(const BlockContext& ctx) {
   if (ctx.rate_hz <= 0) throw ConfigError("admittance: rate_hz must be positive");
   return 1.0 / static_cast<double>(ctx.rate_hz);
@@ -20,6 +32,8 @@ BlockInfo block_info() {
                      ReferenceSaturation::param_table()}) {
     info.params.insert(info.params.end(), table.begin(), table.end());
   }
+  for (ParamSpec& spec : info.params)
+    for (const char* key : kLiveKeys) spec.live = spec.live || spec.name == key;
   return info;
 }
 

@@ -14,14 +14,14 @@ ParamFields<Params> fields() {
   return {
       field("saturation.enabled", &Params::enabled,
             "Saturate the motion reference when the contact force exceeds the threshold."),
-      live(field("saturation.threshold", "N", &Params::threshold, 1e-3, 1e4,
-                 "Activation threshold f_th per robot base axis.")),
-      live(field("saturation.env_stiffness", "N/m", &Params::env_stiffness, 1.0, 1e9,
-                 "Estimated environment stiffness K_e per robot base axis.")),
-      live(field("saturation.release_fraction", "", &Params::release_fraction, 0.0, 1.0,
-                 "An axis may release once its force is below this fraction of f_th.")),
-      live(field("saturation.release_hold", "s", &Params::release_hold_s, 0.0, 10.0,
-                 "Time the release condition must hold before the axis releases.")),
+      field("saturation.threshold", "N", &Params::threshold, 1e-3, 1e4,
+            "Activation threshold f_th per robot base axis."),
+      field("saturation.env_stiffness", "N/m", &Params::env_stiffness, 1.0, 1e9,
+            "Estimated environment stiffness K_e per robot base axis."),
+      field("saturation.release_fraction", "", &Params::release_fraction, 0.0, 1.0,
+            "An axis may release once its force is below this fraction of f_th."),
+      field("saturation.release_hold", "s", &Params::release_hold_s, 0.0, 10.0,
+            "Time the release condition must hold before the axis releases."),
   };
 }
 }  // namespace
