@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "freehand_registry.h"
+#include "session_run.h"
 #include "teleop/bounded_wall/bounded_wall.h"
 #include "teleop/engine/session.h"
 #include "teleop/estimated_bound/controller.h"
@@ -30,13 +31,7 @@ std::vector<TickRecord> run(const BlockRegistry& reg, const std::string& name,
   const Scenario sc =
       load_scenario(TELEOP_SOURCE_DIR "/resources/scenarios/" + name + ".yaml", sets, reg);
   Session s(sc, reg);
-  std::vector<TickRecord> out;
-  TickRecord rec;
-  while (!s.finished()) {
-    s.tick(rec);
-    out.push_back(rec);
-  }
-  return out;
+  return test::tick_to_end(s);
 }
 
 class ShippedScenario : public ::testing::TestWithParam<const char*> {};
