@@ -127,12 +127,18 @@ ParamsPanel::ParamsPanel(const BlockRegistry& registry, QWidget* parent)
   auto* apply = new QPushButton(tr("Apply at next tick"), this);
   apply->setObjectName(QStringLiteral("applyParams"));
   apply->setToolTip(
-      tr("Validate every value and switch to the new parameters between two ticks "
-         "(sim time continues)"));
+      tr("Validate every value. When only ⚡ keys changed they apply between two ticks and the "
+         "run goes on; any other change rebuilds the session, which restarts from t = 0."));
+  auto* legend =
+      new QLabel(tr("⚡ applies live, the run goes on; other keys restart the run"), this);
+  legend->setObjectName(QStringLiteral("paramsLegend"));
+  legend->setWordWrap(true);
+  legend->setMinimumHeight(legend->fontMetrics().height() + 2);
   connect(apply, &QPushButton::clicked, this, &ParamsPanel::apply_requested);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(2, 2, 2, 2);
   layout->addWidget(tabs_, 1);
+  layout->addWidget(legend);
   layout->addWidget(apply);
   layout->addWidget(status_);
 }
