@@ -71,6 +71,12 @@ YAML::Node section_node(const ParamValues& values, const std::string& plugin = "
 
 }  // namespace
 
+std::string to_yaml(const ParamValue& v) {
+  YAML::Emitter out;
+  out << value_node(v);
+  return out.c_str();
+}
+
 std::string to_yaml(const Scenario& s) {
   YAML::Emitter out;
   out << YAML::Comment("Resolved scenario: every parameter of the run, defaults included.");

@@ -68,6 +68,10 @@ Scenario load_scenario_text(const std::string& text, const std::string& display_
 /// The complete configuration, defaults included, as YAML that load_scenario() accepts.
 std::string to_yaml(const Scenario& s);
 
+/// One parameter value as the scenario writer writes it ("0.5", "[1, 2, 3]", rows of a matrix
+/// as "[[1, 0, 0], [0, 1, 0], [0, 0, 1]]"), for messages that print a key to paste into a file.
+std::string to_yaml(const ParamValue& v);
+
 /// Shortest text that parses back to exactly `x`.
 std::string format_double(double x);
 
