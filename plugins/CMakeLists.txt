@@ -5,7 +5,8 @@
 #
 # teleop_add_plugin() for the plugin of the calling folder, plugins/<kind>_<name>/, found by the
 # plugins' convention:
-#   - the plugin target is the folder's name;
+#   - the plugin target is the folder's name, and plugin.json in the folder declares the block's
+#     identity (BlockIdentity.cmake) with that kind and id;
 #   - <library>, the Qt-free block library, is built from src/*.cpp with the public headers in
 #     include/ (LINKS, PRIVATE_LINKS and PRIVATE_INCLUDES are passed on), unless it is already a
 #     target (a vendor adapter built by the folder's own function);
@@ -15,6 +16,12 @@
 function(teleop_add_folder_plugin library)
   cmake_parse_arguments(F "" "" "LINKS;PRIVATE_LINKS;PRIVATE_INCLUDES" ${ARGN})
   get_filename_component(target ${CMAKE_CURRENT_SOURCE_DIR} NAME)
+  set(identity ${CMAKE_CURRENT_SOURCE_DIR}/plugin.json)
+  teleop_read_block_identity(${identity} B)
+  if(NOT target STREQUAL "${B_KIND}_${B_ID}")
+    message(FATAL_ERROR "teleop_add_folder_plugin(${target}): ${identity} declares the "
+                        "${B_KIND} '${B_ID}': the folder must be ${B_KIND}_${B_ID}")
+  endif()
   set(include_dir ${CMAKE_CURRENT_SOURCE_DIR}/include)
   file(GLOB_RECURSE headers CONFIGURE_DEPENDS ${include_dir}/*.h)
   list(SORT headers)
@@ -45,7 +52,7 @@ function(teleop_add_folder_plugin library)
     file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
     list(SORT sources)
     set(library_args LIBRARY_SOURCES ${sources} LINKS ${F_LINKS} PRIVATE_LINKS ${F_PRIVATE_LINKS}
-                     PRIVATE_INCLUDES ${F_PRIVATE_INCLUDES})
+                     PRIVATE_INCLUDES ${F_PRIVATE_INCLUDES} IDENTITY ${identity})
   elseif(F_LINKS OR F_PRIVATE_LINKS OR F_PRIVATE_INCLUDES)
     message(FATAL_ERROR "teleop_add_folder_plugin(${target}): ${library} exists already; "
                         "LINKS, PRIVATE_LINKS and PRIVATE_INCLUDES go with a library it builds")

@@ -27,3 +27,4 @@ target_include_directories(teleop_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 find_package(Threads REQUIRED)
 target_link_libraries(teleop_engine PUBLIC teleop_core Threads::Threads PRIVATE yaml-cpp)
 teleop_private_shared_library(teleop_engine teleop-engine)
+teleop_block_identity(teleop_engine ${CMAKE_CURRENT_SOURCE_DIR}/local_transport.json)

@@ -36,6 +36,7 @@ target_include_directories(teleop_net PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
 target_link_libraries(teleop_net PUBLIC teleop_engine teleop_keystore PRIVATE teleop_net_types)
 target_compile_definitions(teleop_net PRIVATE
                            TELEOP_DDS_SECURITY_DIR="${DDS_SECURITY_PLUGIN_DIR}")
+teleop_block_identity(teleop_net ${CMAKE_CURRENT_SOURCE_DIR}/dds_transport.json)
 
 add_executable(teleop-remote src/remote_main.cpp)
 target_link_libraries(teleop-remote PRIVATE teleop_net teleop_plugin_host Qt6::Core)

@@ -10,7 +10,8 @@ function(teleop_dhd_library target sdk_include)
   set(dir ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   find_package(Threads REQUIRED)
   teleop_add_block_library(${target} SOURCES ${dir}/src/dhd_device.cpp INCLUDE_DIR ${dir}/include
-    PRIVATE_INCLUDES ${sdk_include} PRIVATE_LINKS ${ARGN} Threads::Threads)
+    PRIVATE_INCLUDES ${sdk_include} PRIVATE_LINKS ${ARGN} Threads::Threads
+    IDENTITY ${dir}/plugin.json)
 endfunction()
 
 set(FORCEDIMENSION_ROOT "" CACHE PATH "Force Dimension SDK root (include/drdc.h, lib/.../libdrd)")
@@ -24,7 +25,7 @@ if(NOT FORCEDIMENSION_INCLUDE_DIR OR NOT FORCEDIMENSION_DRD_LIBRARY OR NOT FORCE
   set(reason
       "not built: Force Dimension SDK not found (configure with -DFORCEDIMENSION_ROOT=<SDK dir>)")
   message(STATUS "device_dhd: ${reason}")
-  teleop_plugin_unavailable(device_dhd ID dhd KIND device REASON "${reason}")
+  teleop_plugin_unavailable(device_dhd REASON "${reason}")
   return()
 endif()
 message(STATUS "device_dhd: using ${FORCEDIMENSION_DRD_LIBRARY}")

@@ -9,7 +9,8 @@
 function(teleop_openhaptics_library target hd_include hd_library)
   set(dir ${CMAKE_CURRENT_FUNCTION_LIST_DIR})
   teleop_add_block_library(${target} SOURCES ${dir}/src/openhaptics_device.cpp
-    INCLUDE_DIR ${dir}/include PRIVATE_INCLUDES ${hd_include} PRIVATE_LINKS ${hd_library})
+    INCLUDE_DIR ${dir}/include PRIVATE_INCLUDES ${hd_include} PRIVATE_LINKS ${hd_library}
+    IDENTITY ${dir}/plugin.json)
 endfunction()
 
 set(OPENHAPTICS_ROOT "" CACHE PATH "OpenHaptics SDK root (include/HD/hd.h, lib/libHD.so)")
@@ -20,7 +21,7 @@ find_library(OPENHAPTICS_HD_LIBRARY NAMES HD
 if(NOT OPENHAPTICS_INCLUDE_DIR OR NOT OPENHAPTICS_HD_LIBRARY)
   set(reason "not built: OpenHaptics SDK not found (configure with -DOPENHAPTICS_ROOT=<SDK dir>)")
   message(STATUS "device_openhaptics: ${reason}")
-  teleop_plugin_unavailable(device_openhaptics ID openhaptics KIND device REASON "${reason}")
+  teleop_plugin_unavailable(device_openhaptics REASON "${reason}")
   return()
 endif()
 message(STATUS "device_openhaptics: using ${OPENHAPTICS_HD_LIBRARY}")

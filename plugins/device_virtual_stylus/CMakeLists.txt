@@ -7,6 +7,7 @@
 teleop_add_plugin(device_virtual_stylus
   LIBRARY teleop_virtual_stylus
   LIBRARY_SOURCES src/virtual_stylus.cpp
+  IDENTITY ${CMAKE_CURRENT_SOURCE_DIR}/plugin.json
   INFO_HEADER teleop/virtual_stylus/virtual_stylus.h
   INFO_FUNCTION teleop::vstylus::block_info
   SOURCES plugin.cpp)

@@ -5,6 +5,7 @@ target_include_directories(teleop_plugin_sdk PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/
 target_link_libraries(teleop_plugin_sdk PUBLIC teleop_engine teleop_core Qt6::Core)
 
 set(TELEOP_SDK_DIR ${CMAKE_CURRENT_SOURCE_DIR} CACHE INTERNAL "")
+include(${CMAKE_CURRENT_SOURCE_DIR}/BlockIdentity.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/TeleopPlugin.cmake)
 
 # teleop_plugin_sdk_gui: for the widget code of plugins that offer a panel to the operator GUI

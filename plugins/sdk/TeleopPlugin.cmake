@@ -3,12 +3,14 @@
 #     [INCLUDE_DIR <dir>]                   its public headers (default: ./include)
 #     [LINKS <targets>...]                  public dependencies besides teleop_core
 #     [PRIVATE_LINKS <targets>...]          private ones (vendor SDKs, libraries of the .cpp only)
-#     [PRIVATE_INCLUDES <dirs>...])         private include directories
+#     [PRIVATE_INCLUDES <dirs>...]          private include directories
+#     [IDENTITY <json>])                    the block's identity (teleop_block_identity())
 #
 # The Qt-free library of a plugin; teleop_add_plugin(LIBRARY_SOURCES) calls it, and so do the
 # haptic adapters that are also built against fake SDKs in tests/plugins/haptic_sdks.
 function(teleop_add_block_library target)
-  cmake_parse_arguments(L "" "INCLUDE_DIR" "SOURCES;LINKS;PRIVATE_LINKS;PRIVATE_INCLUDES" ${ARGN})
+  cmake_parse_arguments(L "" "INCLUDE_DIR;IDENTITY" "SOURCES;LINKS;PRIVATE_LINKS;PRIVATE_INCLUDES"
+                        ${ARGN})
   if(NOT L_SOURCES)
     message(FATAL_ERROR "teleop_add_block_library(${target}): SOURCES is required")
   endif()
@@ -18,6 +20,9 @@ function(teleop_add_block_library target)
   add_library(${target} STATIC ${L_SOURCES})
   target_include_directories(${target} PUBLIC ${L_INCLUDE_DIR} PRIVATE ${L_PRIVATE_INCLUDES})
   target_link_libraries(${target} PUBLIC teleop_core ${L_LINKS} PRIVATE ${L_PRIVATE_LINKS})
+  if(L_IDENTITY)
+    teleop_block_identity(${target} ${L_IDENTITY})
+  endif()
 endfunction()
 
 # teleop_add_plugin(<kind>_<name>
@@ -27,6 +32,7 @@ endfunction()
 #     [PRIVATE_LINKS <targets>...]            are passed on)
 #     [INCLUDE_DIR <dir>]
 #     [PRIVATE_INCLUDES <dirs>...]
+#     [IDENTITY <json>]
 #     INFO_HEADER <header>                  declares the BlockInfo function and the factory
 #     INFO_FUNCTION <ns::function>          returns the BlockInfo (id, kind, version, params)
 #     FACTORY <ns::function>                (values, ctx) -> std::unique_ptr<block>
@@ -38,7 +44,7 @@ endfunction()
 # from plugins/sdk/src/plugin_main.cpp.in for the interface of <kind> (the target's prefix);
 # SOURCES is for a plugin that does more than forward create() (e.g. one with a GUI panel).
 function(teleop_add_plugin target)
-  cmake_parse_arguments(P "" "LIBRARY;INFO_HEADER;INFO_FUNCTION;FACTORY;INCLUDE_DIR"
+  cmake_parse_arguments(P "" "LIBRARY;INFO_HEADER;INFO_FUNCTION;FACTORY;INCLUDE_DIR;IDENTITY"
                         "SOURCES;LIBRARY_SOURCES;LINKS;PRIVATE_LINKS;PRIVATE_INCLUDES" ${ARGN})
   if(P_FACTORY AND P_SOURCES OR NOT P_FACTORY AND NOT P_SOURCES)
     message(FATAL_ERROR "teleop_add_plugin(${target}): give FACTORY or SOURCES, not both")
@@ -48,10 +54,11 @@ function(teleop_add_plugin target)
   endif()
   if(P_LIBRARY_SOURCES)
     teleop_add_block_library(${P_LIBRARY} SOURCES ${P_LIBRARY_SOURCES} INCLUDE_DIR "${P_INCLUDE_DIR}"
-      LINKS ${P_LINKS} PRIVATE_LINKS ${P_PRIVATE_LINKS} PRIVATE_INCLUDES ${P_PRIVATE_INCLUDES})
-  elseif(P_LINKS OR P_PRIVATE_LINKS OR P_INCLUDE_DIR OR P_PRIVATE_INCLUDES)
-    message(FATAL_ERROR "teleop_add_plugin(${target}): LINKS, PRIVATE_LINKS, INCLUDE_DIR and "
-                        "PRIVATE_INCLUDES go with LIBRARY_SOURCES")
+      LINKS ${P_LINKS} PRIVATE_LINKS ${P_PRIVATE_LINKS} PRIVATE_INCLUDES ${P_PRIVATE_INCLUDES}
+      IDENTITY "${P_IDENTITY}")
+  elseif(P_LINKS OR P_PRIVATE_LINKS OR P_INCLUDE_DIR OR P_PRIVATE_INCLUDES OR P_IDENTITY)
+    message(FATAL_ERROR "teleop_add_plugin(${target}): LINKS, PRIVATE_LINKS, INCLUDE_DIR, "
+                        "PRIVATE_INCLUDES and IDENTITY go with LIBRARY_SOURCES")
   endif()
   file(REMOVE ${TELEOP_PLUGIN_OUTPUT_DIR}/${target}.unavailable.json)  # built after all
   file(RELATIVE_PATH to_libdir /${TELEOP_PLUGIN_SUBDIR} /${CMAKE_INSTALL_LIBDIR})
@@ -109,13 +116,15 @@ function(teleop_add_plugin target)
   install(TARGETS ${target} LIBRARY DESTINATION ${TELEOP_PLUGIN_SUBDIR})
 endfunction()
 
-# teleop_plugin_unavailable(<target> ID <id> KIND <kind> REASON <text>)
+# teleop_plugin_unavailable(<target> REASON <text>)
 #
-# For a plugin this build leaves out (its vendor SDK was not found): writes the marker
-# <target>.unavailable.json ({"id", "kind", "reason"}) into the plugin folder and installs it, so
+# For the plugin of the calling folder when this build leaves it out (its vendor SDK was not
+# found): writes the marker <target>.unavailable.json ({"id", "kind", "reason"}, id and kind from
+# the folder's plugin.json) into the plugin folder and installs it, so
 # `teleop-console --list-plugins` and the GUI's plugin list show the plugin as missing, and why.
 function(teleop_plugin_unavailable target)
-  cmake_parse_arguments(P "" "ID;KIND;REASON" "" ${ARGN})
+  cmake_parse_arguments(P "" "REASON" "" ${ARGN})
+  teleop_read_block_identity(${CMAKE_CURRENT_SOURCE_DIR}/plugin.json P)
   set(marker ${TELEOP_PLUGIN_OUTPUT_DIR}/${target}.unavailable.json)
   string(REPLACE "\\" "\\\\" reason "${P_REASON}")
   string(REPLACE "\"" "\\\"" reason "${reason}")

@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "block_identity.h"
 #include "teleop/engine/scenario.h"
 
 namespace teleop {
@@ -36,14 +37,7 @@ std::uint64_t mix(std::uint64_t x) {
 }
 }  // namespace
 
-BlockInfo local_transport_info() {
-  return {.id = "local",
-          .kind = BlockKind::kTransport,
-          .version = "1.0.0",
-          .description =
-              "In-process link: the remote runs in the master's tick behind two "
-              "emulated channels (transport: delay, jitter, loss, bursts)."};
-}
+BlockInfo local_transport_info() { return declared_block_info(); }
 
 std::unique_ptr<RemoteLink> make_local_link(const Scenario& sc, const TransportContext& ctx) {
   return LocalLink::create(sc, *ctx.registry, ctx.resource_dir);

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <memory>
 
+#include "block_identity.h"
 #include "dds_common.h"
 #include "teleop/engine/remote_endpoint.h"
 #include "teleop/engine/scenario.h"
@@ -168,15 +169,7 @@ class DdsLink final : public RemoteLink {
 
 }  // namespace
 
-BlockInfo dds_transport_info() {
-  return {.id = "dds",
-          .kind = BlockKind::kTransport,
-          .version = "1.0.0",
-          .description =
-              "Link over Eclipse Cyclone DDS to teleop-remote (ROS 2 topic and type "
-              "names, optional DDS Security; keys transport.dds.* of the transport: "
-              "section)."};
-}
+BlockInfo dds_transport_info() { return declared_block_info(); }
 
 std::unique_ptr<RemoteLink> make_dds_link(const Scenario& sc, const TransportContext&) {
   try {

@@ -1,5 +1,7 @@
 #include "teleop/admittance/controller.h"
 
+#include "block_identity.h"
+
 namespace teleop::admittance {
 
 namespace {
@@ -22,12 +24,7 @@ double period(const BlockContext& ctx) {
 }  // namespace
 
 BlockInfo block_info() {
-  BlockInfo info{.id = "admittance",
-                 .kind = BlockKind::kController,
-                 .version = "1.0.0",
-                 .description =
-                     "Admittance control with tool gravity compensation and per-axis "
-                     "reference saturation."};
+  BlockInfo info = declared_block_info();
   for (auto table : {AdmittanceFilter::param_table(), ToolGravityCompensation::param_table(),
                      ReferenceSaturation::param_table()}) {
     info.params.insert(info.params.end(), table.begin(), table.end());

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "block_identity.h"
+
 namespace teleop::estimated_bound {
 
 using teleop::admittance::AdmittanceFilter;
@@ -28,13 +30,7 @@ PredictiveBound::Params bound_params(const ParamValues& v, double dt) {
 }  // namespace
 
 BlockInfo block_info() {
-  BlockInfo info;
-  info.id = "estimated_bound";
-  info.kind = BlockKind::kController;
-  info.version = "1.0.0";
-  info.description =
-      "Admittance control with an online surface estimate and a predictive force bound "
-      "(scenario D).";
+  BlockInfo info = declared_block_info();
   for (auto table : {AdmittanceFilter::param_table(), ToolGravityCompensation::param_table(),
                      SurfaceEstimator::param_table(), PredictiveBound::param_table(),
                      TrackingModel::param_table()}) {

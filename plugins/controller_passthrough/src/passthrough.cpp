@@ -1,5 +1,6 @@
 #include "teleop/passthrough/passthrough.h"
 
+#include "block_identity.h"
 #include "teleop/admittance/held_inputs.h"
 
 namespace teleop::passthrough {
@@ -39,15 +40,7 @@ class PassthroughController final : public Controller {
 
 }  // namespace
 
-BlockInfo block_info() {
-  return {.id = "passthrough",
-          .kind = BlockKind::kController,
-          .version = "1.0.0",
-          .description =
-              "No interaction control: the command is the operator's pose (p_c = p_d = p_h); "
-              "reports the gravity-compensated measured force.",
-          .params = ToolGravityCompensation::param_table()};
-}
+BlockInfo block_info() { return declared_block_info(ToolGravityCompensation::param_table()); }
 
 std::unique_ptr<Controller> make_controller(const ParamValues& values, const BlockContext&) {
   const ParamValues v = resolve_params("passthrough", block_info().params, values);

@@ -11,6 +11,7 @@
 #include <string>
 #include <thread>
 
+#include "block_identity.h"
 #include "teleop/core/servo_adapter.h"
 
 namespace teleop::dhd {
@@ -287,15 +288,7 @@ double nominal_force(int type) noexcept {
   }
 }
 
-BlockInfo block_info() {
-  return {.id = "dhd",
-          .kind = BlockKind::kDevice,
-          .version = "0.1.0",
-          .description =
-              "Force Dimension omega.x / delta.x / sigma.x and Novint Falcon through the DHD API: "
-              "pose in H_b, buttons as engage/clutch, force feedback clamped to the device's limit",
-          .params = param_table(fields())};
-}
+BlockInfo block_info() { return declared_block_info(param_table(fields())); }
 
 std::unique_ptr<Device> create_device(const ParamValues& values, const BlockContext&,
                                       const Hooks& hooks) {

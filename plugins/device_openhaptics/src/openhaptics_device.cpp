@@ -9,6 +9,7 @@
 #include <string>
 #include <thread>
 
+#include "block_identity.h"
 #include "teleop/core/servo_adapter.h"
 
 namespace teleop::openhaptics {
@@ -231,15 +232,7 @@ Pose pose_from_hd_transform(const double m[16]) noexcept {
   return pose;
 }
 
-BlockInfo block_info() {
-  return {.id = "openhaptics",
-          .kind = BlockKind::kDevice,
-          .version = "0.1.0",
-          .description =
-              "3D Systems Touch / Touch X / Phantom through the OpenHaptics HD API: stylus pose, "
-              "buttons as engage/clutch, force feedback clamped to the device's nominal peak",
-          .params = param_table(fields())};
-}
+BlockInfo block_info() { return declared_block_info(param_table(fields())); }
 
 std::unique_ptr<Device> create_device(const ParamValues& values, const BlockContext&,
                                       const Hooks& hooks) {

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "block_identity.h"
 #include "teleop/core/param_fields.h"
 #include "teleop/recording/h5.h"
 
@@ -185,15 +186,7 @@ ParamFields<Settings> fields() {
 }
 }  // namespace
 
-BlockInfo block_info() {
-  return {.id = "replay",
-          .kind = BlockKind::kDevice,
-          .version = "1.1.0",
-          .description =
-              "Plays back a recorded stylus stream (CSV t,x,y,z,qx,qy,qz,qw, or the /raw/ stylus "
-              "of an HDF5 episode), sample-and-hold",
-          .params = param_table(fields())};
-}
+BlockInfo block_info() { return declared_block_info(param_table(fields())); }
 
 std::unique_ptr<Device> make_device(const ParamValues& values, const BlockContext& ctx) {
   // Before read_params(): its check of an empty path would say less.

@@ -3,19 +3,11 @@
 #include <algorithm>
 #include <cmath>
 
+#include "block_identity.h"
+
 namespace teleop::op {
 
-BlockInfo block_info() {
-  BlockInfo info;
-  info.id = "simulated_operator";
-  info.kind = BlockKind::kDevice;
-  info.version = "0.1.0";
-  info.description =
-      "Simulated human writing Hershey text on a Touch-class haptic device, reacting to the "
-      "rendered force";
-  info.params = operator_param_table();
-  return info;
-}
+BlockInfo block_info() { return declared_block_info(operator_param_table()); }
 
 std::unique_ptr<Device> create_device(const ParamValues& values, const BlockContext& ctx) {
   if (ctx.rate_hz <= 0) throw ConfigError("control rate must be positive");

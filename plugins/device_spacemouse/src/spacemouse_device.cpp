@@ -8,6 +8,8 @@
 #include <atomic>
 #include <string>
 
+#include "block_identity.h"
+
 namespace teleop::spacemouse {
 
 namespace {
@@ -75,15 +77,7 @@ class SpaceMouseDevice final : public Device {
 
 }  // namespace
 
-BlockInfo block_info() {
-  return {.id = "spacemouse",
-          .kind = BlockKind::kDevice,
-          .version = "0.1.0",
-          .description =
-              "3Dconnexion SpaceMouse via spacenavd/libspnav: 6-DoF rate control, engage button, "
-              "no force feedback",
-          .params = param_table(rate_fields())};
-}
+BlockInfo block_info() { return declared_block_info(param_table(rate_fields())); }
 
 std::unique_ptr<Device> create_device(const ParamValues& values, const BlockContext& ctx) {
   const RateParams p = read_params("device.spacemouse", rate_fields(), values);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstring>
 
+#include "block_identity.h"
 #include "teleop/core/param_fields.h"
 
 namespace teleop::vstylus {
@@ -31,16 +32,7 @@ ParamFields<Params> fields() {
 
 ParamTable param_table() { return teleop::param_table(fields()); }
 
-BlockInfo block_info() {
-  return {.id = "virtual_stylus",
-          .kind = BlockKind::kDevice,
-          .version = "0.1.0",
-          .description =
-              "Stylus driven from the GUI's pad (mouse drag, wheel/keys for the normal, Engage "
-              "button), speed-limited inside a workspace box; shows the rendered force. Headless: "
-              "holds still",
-          .params = param_table()};
-}
+BlockInfo block_info() { return declared_block_info(param_table()); }
 
 VirtualStylus::VirtualStylus(const Params& p, int rate_hz, std::shared_ptr<InputState> state)
     : p_(p),

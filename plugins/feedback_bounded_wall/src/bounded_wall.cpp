@@ -2,12 +2,12 @@
 
 #include <cmath>
 
+#include "block_identity.h"
 #include "teleop/core/param_fields.h"
 
 namespace teleop::bounded_wall {
 
 namespace {
-constexpr const char* kId = "bounded_wall";
 using Params = BoundedWallFeedback::Params;
 using TankParams = EnergyTank::Params;
 
@@ -39,25 +39,17 @@ ParamFields<Params> fields() {
 }
 }  // namespace
 
-BlockInfo block_info() {
-  return {.id = kId,
-          .kind = BlockKind::kFeedback,
-          .version = "1.0.0",
-          .description =
-              "Virtualized feedback with a virtual wall at the force bound, passive through an "
-              "energy tank (scenario D).",
-          .params = param_table(fields())};
-}
+BlockInfo block_info() { return declared_block_info(param_table(fields())); }
 
 std::unique_ptr<Feedback> make_feedback(const ParamValues& values, const BlockContext& ctx) {
-  Params p = read_params(kId, fields(), values);
+  Params p = read_params(kBlockId, fields(), values);
   if (ctx.rate_hz <= 0) throw ConfigError("bounded_wall: rate_hz must be positive");
   p.dt = 1.0 / static_cast<double>(ctx.rate_hz);
   return std::make_unique<BoundedWallFeedback>(p);
 }
 
 BoundedWallFeedback::BoundedWallFeedback(const Params& p) : params_(p), tank_(p.tank_params) {
-  check_params(kId, fields(), p);
+  check_params(kBlockId, fields(), p);
   if (!(p.dt > 0.0)) throw ConfigError("bounded_wall: the sample period must be positive");
 }
 

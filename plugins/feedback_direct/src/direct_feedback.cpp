@@ -1,11 +1,11 @@
 #include "teleop/direct_feedback/direct_feedback.h"
 
+#include "block_identity.h"
 #include "teleop/core/param_fields.h"
 
 namespace teleop::direct_feedback {
 
 namespace {
-constexpr const char* kId = "direct";
 using Params = DirectFeedback::Params;
 
 ParamFields<Params> fields() {
@@ -18,21 +18,15 @@ ParamFields<Params> fields() {
 }
 }  // namespace
 
-BlockInfo block_info() {
-  return {.id = kId,
-          .kind = BlockKind::kFeedback,
-          .version = "1.0.0",
-          .description =
-              "The measured contact force itself, rotated into the device frame (no shaping; "
-              "clamped only to the device and an optional limit).",
-          .params = param_table(fields())};
-}
+BlockInfo block_info() { return declared_block_info(param_table(fields())); }
 
 std::unique_ptr<Feedback> make_feedback(const ParamValues& values, const BlockContext&) {
-  return std::make_unique<DirectFeedback>(read_params(kId, fields(), values));
+  return std::make_unique<DirectFeedback>(read_params(kBlockId, fields(), values));
 }
 
-DirectFeedback::DirectFeedback(const Params& p) : params_(p) { check_params(kId, fields(), p); }
+DirectFeedback::DirectFeedback(const Params& p) : params_(p) {
+  check_params(kBlockId, fields(), p);
+}
 
 void DirectFeedback::step(const FeedbackInputs& in, FeedbackOutputs& out) noexcept {
   const Vec3 f = params_.scale * (in.R_rb_to_hb * (in.q_e.normalized() * in.force_ee));

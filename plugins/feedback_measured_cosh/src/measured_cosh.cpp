@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "block_identity.h"
 #include "teleop/core/param_fields.h"
 
 namespace teleop::measured_cosh {
@@ -15,7 +16,6 @@ constexpr double kMaxArgument = 50.0;
 }  // namespace
 
 namespace {
-constexpr const char* kId = "measured_cosh";
 using Params = MeasuredCoshFeedback::Params;
 
 ParamFields<Params> fields() {
@@ -32,20 +32,14 @@ ParamFields<Params> fields() {
 }
 }  // namespace
 
-BlockInfo block_info() {
-  return {.id = kId,
-          .kind = BlockKind::kFeedback,
-          .version = "1.0.0",
-          .description = "Measured contact force rendered through a hyperbolic-cosine mapping.",
-          .params = param_table(fields())};
-}
+BlockInfo block_info() { return declared_block_info(param_table(fields())); }
 
 std::unique_ptr<Feedback> make_feedback(const ParamValues& values, const BlockContext&) {
-  return std::make_unique<MeasuredCoshFeedback>(read_params(kId, fields(), values));
+  return std::make_unique<MeasuredCoshFeedback>(read_params(kBlockId, fields(), values));
 }
 
 MeasuredCoshFeedback::MeasuredCoshFeedback(const Params& p) : params_(p) {
-  check_params(kId, fields(), p);
+  check_params(kBlockId, fields(), p);
 }
 
 double MeasuredCoshFeedback::map_axis(double f, double k) const noexcept {

@@ -1,13 +1,10 @@
 #include "teleop/no_feedback/no_feedback.h"
 
+#include "block_identity.h"
+
 namespace teleop::no_feedback {
 
-BlockInfo block_info() {
-  return {.id = "none",
-          .kind = BlockKind::kFeedback,
-          .version = "1.0.0",
-          .description = "No force feedback: the stylus is left free."};
-}
+BlockInfo block_info() { return declared_block_info(); }
 
 std::unique_ptr<Feedback> make_feedback(const ParamValues& values, const BlockContext&) {
   resolve_params("none", block_info().params, values);

@@ -1,11 +1,11 @@
 #include "teleop/virtual_spring_damper/virtual_spring_damper.h"
 
+#include "block_identity.h"
 #include "teleop/core/param_fields.h"
 
 namespace teleop::virtual_spring_damper {
 
 namespace {
-constexpr const char* kId = "virtual_spring_damper";
 using Params = VirtualSpringDamperFeedback::Params;
 
 ParamFields<Params> fields() {
@@ -20,20 +20,14 @@ ParamFields<Params> fields() {
 }
 }  // namespace
 
-BlockInfo block_info() {
-  return {.id = kId,
-          .kind = BlockKind::kFeedback,
-          .version = "1.0.0",
-          .description = "Virtualized feedback: spring-damper on the admittance motion error.",
-          .params = param_table(fields())};
-}
+BlockInfo block_info() { return declared_block_info(param_table(fields())); }
 
 std::unique_ptr<Feedback> make_feedback(const ParamValues& values, const BlockContext&) {
-  return std::make_unique<VirtualSpringDamperFeedback>(read_params(kId, fields(), values));
+  return std::make_unique<VirtualSpringDamperFeedback>(read_params(kBlockId, fields(), values));
 }
 
 VirtualSpringDamperFeedback::VirtualSpringDamperFeedback(const Params& p) : params_(p) {
-  check_params(kId, fields(), p);
+  check_params(kBlockId, fields(), p);
 }
 
 void VirtualSpringDamperFeedback::step(const FeedbackInputs& in, FeedbackOutputs& out) noexcept {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <random>
 
+#include "block_identity.h"
 #include "teleop/core/param_fields.h"
 
 namespace teleop::ideal_point {
@@ -135,18 +136,7 @@ class IdealPoint final : public Remote {
 
 }  // namespace
 
-BlockInfo block_info() {
-  return {.id = "ideal_point",
-          .kind = BlockKind::kRemote,
-          .version = "1.0.0",
-          .description =
-              "Kinematic point robot that reaches the commanded pose exactly, against a planar "
-              "spring-damper wall with regularised Coulomb friction (the analytic plant)",
-          .params = param_table(fields()),
-          .capabilities = {{std::string(capability::kSimulated), "true"},
-                           {std::string(capability::kSurfacePoint), "wall.point"},
-                           {std::string(capability::kSurfaceNormal), "wall.normal"}}};
-}
+BlockInfo block_info() { return declared_block_info(param_table(fields())); }
 
 std::unique_ptr<Remote> make_remote(const ParamValues& v, const BlockContext& ctx) {
   Params p = read_params("remote.ideal_point", fields(), v);

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "block_identity.h"
 #include "teleop/core/param_fields.h"
 #include "teleop/remote_simbody_arm/remote_simbody_arm.h"
 #include "teleop/sim/resources.h"
@@ -155,19 +156,7 @@ ParamFields<ArmSettings> fields() {
 
 }  // namespace
 
-BlockInfo block_info() {
-  return {.id = "simbody_arm",
-          .kind = BlockKind::kRemote,
-          .version = "0.1.0",
-          .description =
-              "UR5e-class arm simulated in Simbody: DLS IK + joint servo at the control rate, "
-              "chalk tool, wrist F/T sensor and a blackboard.",
-          .params = param_table(fields()),
-          .capabilities = {{std::string(capability::kSimulated), "true"},
-                           {std::string(capability::kSurfacePoint), "board.point"},
-                           {std::string(capability::kSurfaceNormal), "board.normal"},
-                           {std::string(capability::kRobotDescription), "urdf"}}};
-}
+BlockInfo block_info() { return declared_block_info(param_table(fields())); }
 
 sim::SceneConfig scene_config(const ParamValues& values, const BlockContext& ctx) {
   const ArmSettings a = read_params("remote", fields(), values);

@@ -19,7 +19,7 @@
 
 namespace teleop::admittance {
 
-/// Identity and parameter table: id "admittance", kind controller, version "1.0.0".
+/// Identity (plugin.json) and parameter table.
 teleop::BlockInfo block_info();
 
 /// Validates `values` against block_info().params (unknown keys, ranges, cross-checks; throws

@@ -29,7 +29,7 @@
 
 namespace teleop::estimated_bound {
 
-/// Identity and parameter table: id "estimated_bound", kind controller, version "1.0.0".
+/// Identity (plugin.json) and parameter table.
 teleop::BlockInfo block_info();
 
 /// Validates `values` (unknown keys, ranges, cross-checks; throws ConfigError naming the key)

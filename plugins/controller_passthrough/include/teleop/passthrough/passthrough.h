@@ -13,8 +13,8 @@
 
 namespace teleop::passthrough {
 
-/// Identity and parameters: id "passthrough", kind controller, version "1.0.0"; the parameters
-/// are the tool-gravity compensation's (tool.mass, tool.com, gravity).
+/// Identity (plugin.json) and parameters; the parameters are the tool-gravity compensation's
+/// (tool.mass, tool.com, gravity).
 BlockInfo block_info();
 
 /// Validates `values` (unknown keys, ranges; throws ConfigError naming the key) and builds the

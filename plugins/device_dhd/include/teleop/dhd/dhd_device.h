@@ -14,7 +14,7 @@
 
 namespace teleop::dhd {
 
-/// Identity ("dhd", device) and the parameter table.
+/// Identity (plugin.json) and the parameter table.
 BlockInfo block_info();
 
 /// What tests replace.

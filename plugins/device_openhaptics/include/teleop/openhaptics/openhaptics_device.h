@@ -12,7 +12,7 @@
 
 namespace teleop::openhaptics {
 
-/// Identity ("openhaptics", device) and the parameter table.
+/// Identity (plugin.json) and the parameter table.
 BlockInfo block_info();
 
 /// What tests replace (the fake SDK in tests/plugins/haptic_sdks uses them).

@@ -34,7 +34,7 @@ std::vector<StylusRow> parse_stylus_csv(const std::string& text, const std::stri
 /// dataset (missing, wrong shape, unreadable, non-finite, out of order, non-unit quaternion).
 std::vector<StylusRow> read_stylus_h5(const std::string& path);
 
-/// Identity and parameters of the replay device.
+/// Identity (plugin.json) and parameters of the replay device.
 BlockInfo block_info();
 /// Builds the device; reads the file (throws ConfigError).
 std::unique_ptr<Device> make_device(const ParamValues& values, const BlockContext& ctx);

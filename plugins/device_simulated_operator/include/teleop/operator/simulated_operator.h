@@ -11,7 +11,7 @@
 
 namespace teleop::op {
 
-/// Identity and parameter table of the block (source of the plugin JSON).
+/// Identity (plugin.json) and parameter table of the block (source of the plugin metadata).
 BlockInfo block_info();
 
 /// Validates `values` (throws ConfigError naming the key) and builds the device.

@@ -15,7 +15,7 @@
 
 namespace teleop::spacemouse {
 
-/// Identity ("spacemouse", device) and the parameter table (rate_fields()).
+/// Identity (plugin.json) and the parameter table (rate_fields()).
 BlockInfo block_info();
 
 /// Validates `values` and connects to spacenavd. Throws ConfigError naming the key for bad values,

@@ -29,7 +29,7 @@ struct Params {
 /// The parameter table (one source for validation, docs and the GUI editors), bound to Params,
 /// whose initialisers are the defaults.
 ParamTable param_table();
-/// Identity ("virtual_stylus", device) and the parameter table.
+/// Identity (plugin.json) and the parameter table.
 BlockInfo block_info();
 
 /// The Device. read()/write()/force_limit() are noexcept and never allocate, lock, log or throw.

@@ -21,7 +21,7 @@
 
 namespace teleop::bounded_wall {
 
-/// Identity and parameters: id "bounded_wall", kind feedback, version "1.0.0".
+/// Identity (plugin.json) and parameters.
 teleop::BlockInfo block_info();
 
 /// Validates `values` (throws ConfigError naming the key) and builds the block.

@@ -11,7 +11,7 @@
 
 namespace teleop::direct_feedback {
 
-/// Identity and parameters: id "direct", kind feedback, version "1.0.0".
+/// Identity (plugin.json) and parameters.
 BlockInfo block_info();
 
 /// Validates `values` (throws ConfigError naming the key) and builds the block.

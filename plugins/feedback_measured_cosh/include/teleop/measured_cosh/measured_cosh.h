@@ -2,11 +2,12 @@
 /// \file The "measured_cosh" feedback (paper, Scenario A): the measured contact force mapped onto
 /// the haptic device through a hyperbolic cosine.
 ///
-///   f^Hb = R_Rb^Hb R_Re^Rb f^Re        (f = measured reaction on the tool, so the stylus is pushed
-///                                        back out of the surface)
-///   f_bar^Hb = |R_Rb^Hb R_Re^Rb| f_bar^Re      (element-wise absolute value: per-axis maxima stay
-///   > 0) k_j  = ln(4 + sqrt 15) / f_bar_j^Hb     (so cosh(k_j f_bar_j) = 4) f_h,j = sign(f_j)
-///   g(|f_j|)
+///   f^Hb     = R_Rb^Hb R_Re^Rb f^Re          (f = measured reaction on the tool, so the stylus is
+///                                             pushed back out of the surface)
+///   f_bar^Hb = |R_Rb^Hb R_Re^Rb| f_bar^Re    (element-wise absolute value: per-axis maxima > 0)
+///   k_j      = ln(4 + sqrt 15) / f_bar_j^Hb  (so cosh(k_j f_bar_j) = 4)
+///   f_h,j    = sign(f_j) g(|f_j|)
+///
 /// with g chosen by `offset`:
 ///   "rescale" (default): g(a) = (cosh(k a) - 1) * 4/3  -> 0 at 0, 4 N at f_bar, C1 at zero;
 ///   "keep": the paper's literal g(a) = cosh(k a), applied only above `deadband` (0 below), so the
@@ -19,7 +20,7 @@
 
 namespace teleop::measured_cosh {
 
-/// Identity and parameters: id "measured_cosh", kind feedback, version "1.0.0".
+/// Identity (plugin.json) and parameters.
 teleop::BlockInfo block_info();
 
 /// Validates `values` (throws ConfigError naming the key) and builds the block.

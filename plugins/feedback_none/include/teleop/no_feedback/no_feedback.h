@@ -7,7 +7,7 @@
 
 namespace teleop::no_feedback {
 
-/// Identity and (empty) parameter table: id "none", kind feedback, version "1.0.0".
+/// Identity (plugin.json) and (empty) parameter table.
 teleop::BlockInfo block_info();
 
 /// Validates `values` (any key is unknown: throws ConfigError) and builds the block.

@@ -17,7 +17,7 @@
 
 namespace teleop::virtual_spring_damper {
 
-/// Identity and parameters: id "virtual_spring_damper", kind feedback, version "1.0.0".
+/// Identity (plugin.json) and parameters.
 teleop::BlockInfo block_info();
 
 /// Validates `values` (throws ConfigError naming the key) and builds the block.

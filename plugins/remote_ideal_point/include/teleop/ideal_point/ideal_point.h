@@ -12,7 +12,7 @@
 
 namespace teleop::ideal_point {
 
-/// Identity and parameters of the ideal point robot.
+/// Identity (plugin.json) and parameters of the ideal point robot.
 BlockInfo block_info();
 /// Builds the plant; validates parameters (throws ConfigError).
 std::unique_ptr<Remote> make_remote(const ParamValues& values, const BlockContext& ctx);
