@@ -251,10 +251,12 @@ std::pair<double, double> PlotPanel::position_range() const {
 }
 
 namespace {
-// Expands `r` (valid when `any`) by the value range of `g` inside the visible time window.
-void expand_visible(QCPGraph* g, const QCPRange& window, QCPRange& r, bool& any) {
+// Expands `r` (valid when `any`) by the value range of `g`: inside `window` when given, else over
+// all of its data.
+void expand_by(QCPGraph* g, const QCPRange* window, QCPRange& r, bool& any) {
   bool found = false;
-  const QCPRange v = g->data()->valueRange(found, QCP::sdBoth, window);
+  const QCPRange v =
+      window ? g->data()->valueRange(found, QCP::sdBoth, *window) : g->data()->valueRange(found);
   if (!found) return;
   if (any) {
     r.expand(v);
@@ -271,12 +273,12 @@ void PlotPanel::autoscale() {
   const QCPRange window = force_->xAxis->range();
   bool any = true;
   QCPRange fr(std::min(0.0, band_lo_), std::max(0.0, band_hi_));
-  for (QCPGraph* g : {f_contact_, f_device_}) expand_visible(g, window, fr, any);
+  for (QCPGraph* g : {f_contact_, f_device_}) expand_by(g, &window, fr, any);
   const double fpad = std::max(0.5, 0.08 * fr.size());
   force_->yAxis->setRange(fr.lower - fpad, fr.upper + fpad);
   any = false;
   QCPRange pr;
-  for (QCPGraph* g : {p_h_, p_d_, p_c_}) expand_visible(g, window, pr, any);
+  for (QCPGraph* g : {p_h_, p_d_, p_c_}) expand_by(g, &window, pr, any);
   if (any) {
     const double pad = std::max(1e-3, 0.1 * pr.size());
     pos_->yAxis->setRange(pr.lower - pad, pr.upper + pad);
@@ -310,18 +312,8 @@ void PlotPanel::refresh() {
   if (passivity_) {
     energy_->xAxis->setRange(t0, t0 + kWindow);
     bool any = false;
-    QCPRange er = e_obs_->data()->valueRange(any);
-    for (QCPGraph* g : {e_diss_, e_obs_remote_}) {
-      bool f2 = false;
-      const QCPRange r2 = g->data()->valueRange(f2);
-      if (!f2) continue;
-      if (any) {
-        er.expand(r2);
-      } else {
-        er = r2;
-        any = true;
-      }
-    }
+    QCPRange er;
+    for (QCPGraph* g : {e_obs_, e_diss_, e_obs_remote_}) expand_by(g, nullptr, er, any);
     if (any) {
       er.expand(0.0);
       const double pad = std::max(1e-6, 0.1 * er.size());

@@ -20,12 +20,17 @@ class ClaimsReader {
     problems_.push_back(path_ + ": key '" + key + "': " + what);
   }
 
+  // `v` as an object, or nothing (a problem saying that `what` is left out).
+  std::optional<QJsonObject> object(const QJsonValue& v, const std::string& key, const char* what) {
+    if (v.isObject()) return v.toObject();
+    problem(key, std::string("expected an object; ") + what + " left out");
+    return std::nullopt;
+  }
+
   std::optional<ClaimSet> entry(const QJsonValue& v, const std::string& key) {
-    if (!v.isObject()) {
-      problem(key, "expected an object; claims entry left out");
-      return std::nullopt;
-    }
-    const QJsonObject o = v.toObject();
+    const std::optional<QJsonObject> object_of_v = object(v, key, "claims entry");
+    if (!object_of_v) return std::nullopt;
+    const QJsonObject& o = *object_of_v;
     ClaimSet set;
     set.name = o["name"].isString() ? o["name"].toString().toStdString() : key;
     if (o.contains("name") && !o["name"].isString()) problem(key + ".name", "expected a string");
@@ -108,11 +113,9 @@ class ClaimsReader {
   }
 
   std::optional<ClaimOutcome> result(const QJsonValue& v, const std::string& key) {
-    if (!v.isObject()) {
-      problem(key, "expected an object; claim left out");
-      return std::nullopt;
-    }
-    const QJsonObject o = v.toObject();
+    const std::optional<QJsonObject> object_of_v = object(v, key, "claim");
+    if (!object_of_v) return std::nullopt;
+    const QJsonObject& o = *object_of_v;
     ClaimOutcome r;
     if (!o["text"].isString()) {
       problem(key + ".text", "expected a string; claim left out");

@@ -53,20 +53,24 @@ void write_file(const std::string& path, const std::string& text, bool secret) {
   if (::close(fd) != 0) fail(path, std::string("cannot write: ") + std::strerror(errno));
 }
 
-X509Ptr read_cert(const std::string& path) {
+namespace {
+// The PEM object `read` (a PEM_read_bio_* function) finds in the file, or the error `what`.
+template <class Ptr, class Reader>
+Ptr read_pem(const std::string& path, Reader read, const char* what) {
   const std::string text = read_file(path);
   BioPtr bio(BIO_new_mem_buf(text.data(), static_cast<int>(text.size())));
-  X509Ptr cert(PEM_read_bio_X509(bio.get(), nullptr, nullptr, nullptr));
-  if (!cert) fail(path, "not a PEM certificate");
-  return cert;
+  Ptr object(read(bio.get(), nullptr, nullptr, nullptr));
+  if (!object) fail(path, what);
+  return object;
+}
+}  // namespace
+
+X509Ptr read_cert(const std::string& path) {
+  return read_pem<X509Ptr>(path, PEM_read_bio_X509, "not a PEM certificate");
 }
 
 KeyPtr read_key(const std::string& path) {
-  const std::string text = read_file(path);
-  BioPtr bio(BIO_new_mem_buf(text.data(), static_cast<int>(text.size())));
-  KeyPtr key(PEM_read_bio_PrivateKey(bio.get(), nullptr, nullptr, nullptr));
-  if (!key) fail(path, "not an unencrypted PEM private key");
-  return key;
+  return read_pem<KeyPtr>(path, PEM_read_bio_PrivateKey, "not an unencrypted PEM private key");
 }
 
 namespace {
