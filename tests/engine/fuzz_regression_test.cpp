@@ -3,16 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "builtin_registry.h"
+#include "file_text.h"
 #include "fuzz_checks.h"
 
 namespace teleop {
 namespace {
 
 namespace fs = std::filesystem;
+using test::file_text;
 
 std::vector<fs::path> inputs(const char* target) {
   std::vector<fs::path> out;
@@ -22,22 +22,15 @@ std::vector<fs::path> inputs(const char* target) {
   return out;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 TEST(FuzzRegressions, Scenario) {
   const BlockRegistry reg = test::builtin_registry();
   for (const auto& p : inputs("scenario"))
-    EXPECT_EQ(fuzz::check_scenario_text(slurp(p), reg), "") << p;
+    EXPECT_EQ(fuzz::check_scenario_text(file_text(p), reg), "") << p;
 }
 
 TEST(FuzzRegressions, ReplayCsv) {
   for (const auto& p : inputs("replay_csv"))
-    EXPECT_EQ(fuzz::check_replay_csv_text(slurp(p)), "") << p;
+    EXPECT_EQ(fuzz::check_replay_csv_text(file_text(p)), "") << p;
 }
 
 }  // namespace

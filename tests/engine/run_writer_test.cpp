@@ -8,20 +8,15 @@
 #include <sstream>
 
 #include "builtin_registry.h"
+#include "file_text.h"
 #include "teleop/engine/async_writer.h"
 
 namespace teleop {
 namespace {
 
 namespace fs = std::filesystem;
+using test::file_text;
 const std::string kDemo = TELEOP_SOURCE_DIR "/resources/scenarios/ideal-wall-demo.yaml";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 fs::path run_to(const std::string& name, const std::vector<std::string>& sets,
                 LogOptions logs = {}) {
@@ -48,7 +43,7 @@ fs::path run_to(const std::string& name, const std::vector<std::string>& sets,
 TEST(RunWriter, MetricsCarryTheDeviceTraitsAndTheDeviceWatchesTheScene) {
   test::scripted_observations() = {};
   const fs::path dir = run_to("traits", {"duration=2", "device={plugin: scripted}"});
-  const std::string metrics = slurp(dir / "metrics.json");
+  const std::string metrics = file_text(dir / "metrics.json");
   EXPECT_NE(metrics.find("\"traits\": {\"reach\": 0.5}"), std::string::npos) << metrics;
   EXPECT_EQ(test::scripted_observations().views, 2000);
   EXPECT_LT(test::scripted_observations().lowest_tip, 0.5);
@@ -68,7 +63,7 @@ TEST(RunWriter, WritesEveryOutputFile) {
   long rows = 0;
   for (std::string line; std::getline(log, line);) ++rows;
   EXPECT_EQ(rows, 5000);
-  const std::string metrics = slurp(dir / "metrics.json");
+  const std::string metrics = file_text(dir / "metrics.json");
   for (const char* key :
        {"\"outcome\": \"success\"", "\"md_N\"", "\"delta_fmax_N\"", "\"real_time_factor\"",
         "\"saturation_activations\"", "\"mean_force_N\"", "\"peak_force_N\"", "\"sim_seconds\""})
@@ -78,9 +73,9 @@ TEST(RunWriter, WritesEveryOutputFile) {
 TEST(RunWriter, SameSeedGivesAByteIdenticalLog) {
   const std::vector<std::string> sets = {"duration=10", "remote.sensor.noise_std=0.1", "seed=9"};
   const fs::path a = run_to("det_a", sets), b = run_to("det_b", sets);
-  EXPECT_EQ(slurp(a / "log.csv"), slurp(b / "log.csv"));
-  EXPECT_EQ(slurp(a / "trace.csv"), slurp(b / "trace.csv"));
-  EXPECT_EQ(slurp(a / "scenario.resolved.yaml"), slurp(b / "scenario.resolved.yaml"));
+  EXPECT_EQ(file_text(a / "log.csv"), file_text(b / "log.csv"));
+  EXPECT_EQ(file_text(a / "trace.csv"), file_text(b / "trace.csv"));
+  EXPECT_EQ(file_text(a / "scenario.resolved.yaml"), file_text(b / "scenario.resolved.yaml"));
 }
 
 std::vector<std::string> lines(const fs::path& p) {
@@ -120,7 +115,8 @@ TEST(RunWriter, DecimatedLogIsEveryNthRowOfTheFullLog) {
         out += line + "\n";
     return out;
   };
-  EXPECT_EQ(without_wall(slurp(full / "metrics.json")), without_wall(slurp(dec / "metrics.json")));
+  EXPECT_EQ(without_wall(file_text(full / "metrics.json")),
+            without_wall(file_text(dec / "metrics.json")));
 }
 
 TEST(RunWriter, UnwritableOutputIsAClearError) {

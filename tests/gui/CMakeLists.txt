@@ -5,7 +5,7 @@ if(NOT TARGET teleop-gui)
 endif()
 # The loop runner against a headless run of the same scenario (no display needed).
 add_executable(loop_runner_tests loop_runner_test.cpp)
-target_link_libraries(loop_runner_tests PRIVATE teleop-gui GTest::gtest)
+target_link_libraries(loop_runner_tests PRIVATE teleop-gui teleop_test_qt_main)
 target_compile_definitions(loop_runner_tests PRIVATE
   TELEOP_SOURCE_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/resources/scenarios")
 gtest_discover_tests(loop_runner_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui)

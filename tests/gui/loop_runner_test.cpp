@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <QCoreApplication>
 #include <chrono>
 #include <thread>
 #include <vector>
@@ -120,9 +119,3 @@ TEST(LoopRunner, ReconfigureKeepsTheFreehandRunIdentical) {
 
 }  // namespace
 }  // namespace teleop::gui
-
-int main(int argc, char** argv) {
-  QCoreApplication app(argc, argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

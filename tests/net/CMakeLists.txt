@@ -20,7 +20,7 @@ if(TARGET teleop_net)
     dds_conversion_test.cpp)
   target_include_directories(net_security_tests PRIVATE ${PROJECT_SOURCE_DIR}/app/net/src)
   target_link_libraries(net_security_tests PRIVATE teleop_net teleop_keystore teleop_net_types
-                        GTest::gtest_main)
+                        teleop_test_helpers GTest::gtest_main)
   teleop_scaled_timeout(60)
   gtest_discover_tests(net_security_tests TEST_PREFIX "net." DISCOVERY_TIMEOUT 60
                        PROPERTIES LABELS net TIMEOUT ${scaled_timeout})

@@ -8,14 +8,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 
 #include "dds_common.h"
+#include "error_text.h"
+#include "file_text.h"
 
 namespace teleop::net {
 namespace {
 
 namespace fs = std::filesystem;
+using test::file_text;
 namespace ks = keystore;
 
 struct TempDir {
@@ -28,22 +30,10 @@ struct TempDir {
   std::string path;
 };
 
-std::string slurp(const std::string& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 // The message of the KeystoreError `f` throws ("" when it does not throw).
 template <class F>
 std::string error_of(F f) {
-  try {
-    f();
-  } catch (const ks::KeystoreError& e) {
-    return e.what();
-  }
-  return "";
+  return test::error_text<ks::KeystoreError>(f);
 }
 
 TEST(Keystore, CreateAndAddIdentityWriteTheSros2LayoutAndPassTheCheck) {
@@ -70,10 +60,10 @@ TEST(Keystore, CreateAndAddIdentityWriteTheSros2LayoutAndPassTheCheck) {
   EXPECT_GT(m.not_after, std::time(nullptr) + 364 * 86400);
   EXPECT_EQ(ks::check_identity(dir, "robot-1", 0).role, "remote");
   // Governance: authentication required, everything encrypted. Permissions: the role's topics.
-  const std::string gov = slurp(t / "ks/enclaves/governance.xml");
+  const std::string gov = file_text(t / "ks/enclaves/governance.xml");
   EXPECT_NE(gov.find("<allow_unauthenticated_participants>false"), std::string::npos);
   EXPECT_NE(gov.find("<data_protection_kind>ENCRYPT"), std::string::npos);
-  const std::string perm = slurp(f.dir + "/permissions.xml");
+  const std::string perm = file_text(f.dir + "/permissions.xml");
   EXPECT_NE(perm.find("<publish><topics><topic>rt/*/command</topic>"), std::string::npos);
   EXPECT_EQ(perm.find("<publish><topics><topic>rt/*/feedback"), std::string::npos);
   // A second create on the same directory refuses to overwrite the CA.
@@ -146,7 +136,7 @@ TEST(Keystore, MismatchedKeyOtherKeystoreAndTamperedDocumentsAreRefused) {
       << e;
   // A tampered permissions document: the remote may now publish commands.
   ks::add_identity(t / "a", "remote", ks::Role::kRemote);
-  std::string doc = slurp(ar.permissions);
+  std::string doc = file_text(ar.permissions);
   const size_t at = doc.find("rt/*/feedback");
   ASSERT_NE(at, std::string::npos);
   doc.replace(at, 13, "rt/*/command_");

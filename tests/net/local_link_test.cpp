@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 #include "net_test_util.h"
 
 namespace teleop {
@@ -113,23 +115,25 @@ TEST(LocalLink, TickNeverAllocatesThroughAnEmulatedChannel) {
 
 TEST(LocalLink, ScenarioErrorsNameTheTransportKey) {
   const BlockRegistry reg = test::builtin_registry();
-  try {
-    load_scenario_text(std::string(kPressYaml) + "transport: { plugin: local, delay_m: 3 }\n",
-                       "t.yaml", "/", {}, reg);
-    FAIL();
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(e.key(), "transport.delay_m");
-    EXPECT_NE(std::string(e.what()).find("did you mean 'delay_ms'"), std::string::npos);
-    EXPECT_EQ(e.line(), 15);
-  }
-  try {
-    load_scenario_text(std::string(kPressYaml) + "transport: { plugin: carrier_pigeon }\n",
-                       "t.yaml", "/", {}, reg);
-    FAIL();
-  } catch (const ScenarioError& e) {
-    EXPECT_EQ(e.key(), "transport.plugin");
-    EXPECT_NE(std::string(e.what()).find("available here: local"), std::string::npos) << e.what();
-  }
+  // The ScenarioError of the press scenario with `transport` appended (none when it loads).
+  const auto error_with = [&](const char* transport) -> std::optional<ScenarioError> {
+    try {
+      load_scenario_text(std::string(kPressYaml) + transport, "t.yaml", "/", {}, reg);
+    } catch (const ScenarioError& e) {
+      return e;
+    }
+    return std::nullopt;
+  };
+  const auto misspelt = error_with("transport: { plugin: local, delay_m: 3 }\n");
+  ASSERT_TRUE(misspelt);
+  EXPECT_EQ(misspelt->key(), "transport.delay_m");
+  EXPECT_NE(std::string(misspelt->what()).find("did you mean 'delay_ms'"), std::string::npos);
+  EXPECT_EQ(misspelt->line(), 15);
+  const auto unknown = error_with("transport: { plugin: carrier_pigeon }\n");
+  ASSERT_TRUE(unknown);
+  EXPECT_EQ(unknown->key(), "transport.plugin");
+  EXPECT_NE(std::string(unknown->what()).find("available here: local"), std::string::npos)
+      << unknown->what();
   EXPECT_THROW(load_scenario_text(kPressYaml, "t.yaml", "/", {"transport.loss=1.5"}, reg),
                ScenarioError);
 }

@@ -14,7 +14,7 @@ add_library(fixture_not_a_plugin MODULE fixtures/not_a_plugin.cpp)
 set_target_properties(fixture_not_a_plugin PROPERTIES PREFIX "" LIBRARY_OUTPUT_DIRECTORY ${TELEOP_FIXTURE_PLUGIN_DIR})
 
 add_executable(plugin_host_tests plugin_host_test.cpp)
-target_link_libraries(plugin_host_tests PRIVATE teleop_plugin_host GTest::gtest)
+target_link_libraries(plugin_host_tests PRIVATE teleop_plugin_host teleop_test_qt_main)
 add_dependencies(plugin_host_tests
   fixture_no_metadata fixture_wrong_iid fixture_api_mismatch fixture_bad_kind
   fixture_configure_error fixture_missing_symbol fixture_not_a_plugin)

@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <QCoreApplication>
 #include <QDir>
 #include <map>
 
@@ -101,9 +100,3 @@ TEST(PluginHost, SearchPathNeverIncludesTheCurrentDirectory) {
 
 }  // namespace
 }  // namespace teleop::host
-
-int main(int argc, char** argv) {
-  QCoreApplication app(argc, argv);
-  ::testing::InitGoogleTest(&argc, argv);
-  return RUN_ALL_TESTS();
-}

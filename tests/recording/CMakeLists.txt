@@ -3,7 +3,8 @@
 # input. Command-line tests in the style of tests/headless/cli (cmake -P run_cli.cmake).
 # The episode reader and the camera frames, Qt-free (tests/recording/episode_reader_test.cpp).
 add_executable(episode_reader_tests episode_reader_test.cpp)
-target_link_libraries(episode_reader_tests PRIVATE teleop_recording GTest::gtest_main)
+target_link_libraries(episode_reader_tests PRIVATE teleop_recording teleop_test_helpers
+                      GTest::gtest_main)
 gtest_discover_tests(episode_reader_tests DISCOVERY_TIMEOUT 60)
 # The fuzz_replay_h5 regressions (tests/fuzz/regressions/replay_h5/), with the target's generator.
 add_executable(fuzz_regression_h5_tests fuzz_regression_h5_test.cpp)

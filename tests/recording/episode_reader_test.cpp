@@ -13,6 +13,7 @@
 #include <fstream>
 #include <string>
 
+#include "error_text.h"
 #include "teleop/core/param.h"
 #include "teleop/recording/async_recorder.h"
 #include "teleop/recording/episode_recorder.h"
@@ -71,6 +72,11 @@ std::vector<std::uint8_t> frame_of(int w, int h, std::uint8_t v) {
   std::vector<std::uint8_t> f(static_cast<size_t>(w) * h * 3);
   for (size_t i = 0; i < f.size(); ++i) f[i] = static_cast<std::uint8_t>(v + i % 7);
   return f;
+}
+
+/// The ConfigError opening `path` as an episode says ("no error" when it opens).
+std::string open_error(const std::string& path) {
+  return teleop::test::error_text<teleop::ConfigError>([&] { EpisodeReader ep(path); }, "no error");
 }
 
 }  // namespace
@@ -214,14 +220,10 @@ TEST(AsyncEpisodeRecorder, WritesRecordsAndFramesInOrderOnItsThread) {
 TEST(EpisodeReader, BadFilesNameTheFileAndTheDataset) {
   const std::string bad = tmp("not_hdf5.h5");
   std::ofstream(bad) << "hello\n";
-  try {
-    EpisodeReader ep(bad);
-    FAIL() << "no error";
-  } catch (const teleop::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("not_hdf5.h5: cannot open the episode: not an HDF5 file"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string not_hdf5 = open_error(bad);
+  EXPECT_NE(not_hdf5.find("not_hdf5.h5: cannot open the episode: not an HDF5 file"),
+            std::string::npos)
+      << not_hdf5;
   // An HDF5 file without /raw/p_h (only /raw/t and /raw/tick).
   const std::string partial = tmp("partial.h5");
   {
@@ -236,14 +238,9 @@ TEST(EpisodeReader, BadFilesNameTheFileAndTheDataset) {
       H5Dwrite(d.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v);
     }
   }
-  try {
-    EpisodeReader ep(partial);
-    FAIL() << "no error";
-  } catch (const teleop::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("partial.h5: dataset '/raw/stylus' is missing"),
-              std::string::npos)
-        << e.what();
-  }
+  const std::string missing = open_error(partial);
+  EXPECT_NE(missing.find("partial.h5: dataset '/raw/stylus' is missing"), std::string::npos)
+      << missing;
 }
 
 TEST(EpisodeRecorder, KilledWithAFramePendingLeavesEqualLengths) {

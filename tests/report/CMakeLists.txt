@@ -7,7 +7,7 @@ if(NOT TARGET teleop-report)
 endif()
 add_executable(report_tests report_reading_test.cpp report_output_test.cpp
                             report_population_test.cpp sweep_data_test.cpp)
-target_link_libraries(report_tests PRIVATE teleop_report_lib GTest::gtest_main)
+target_link_libraries(report_tests PRIVATE teleop_report_lib teleop_test_helpers GTest::gtest_main)
 add_test(NAME report.unit COMMAND report_tests --gtest_filter=-ReportImages.*)
 
 set(exe $<TARGET_FILE:teleop-report>)

@@ -8,6 +8,7 @@
 
 #include "batch_data.h"
 #include "csv_table.h"
+#include "error_text.h"
 #include "report_error.h"
 #include "report_figures.h"
 #include "trial_data.h"
@@ -29,12 +30,7 @@ std::string write_temp(const std::string& name, const std::string& text) {
 /// The message of the ReportError `f` throws ("" if it does not throw).
 template <typename F>
 std::string error_of(F f) {
-  try {
-    f();
-  } catch (const ReportError& e) {
-    return e.what();
-  }
-  return {};
+  return teleop::test::error_text<ReportError>(f);
 }
 
 const char* const kHeader = "scenario,trial,seed,outcome,md_N,delta_fmax_N\n";

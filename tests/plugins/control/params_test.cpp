@@ -1,6 +1,7 @@
 // Block metadata and parameter validation: bad values raise ConfigError naming the key.
 #include <gtest/gtest.h>
 
+#include "error_text.h"
 #include "teleop/measured_cosh/measured_cosh.h"
 #include "teleop/no_feedback/no_feedback.h"
 #include "teleop/virtual_spring_damper/virtual_spring_damper.h"
@@ -11,12 +12,7 @@ namespace {
 
 template <class Fn>
 std::string config_error(Fn fn) {
-  try {
-    fn();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "<no ConfigError>";
+  return error_text<ConfigError>(fn, "<no ConfigError>");
 }
 
 std::string admittance_error(const ParamValues& v, BlockContext ctx = {}) {

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "error_text.h"
 #include "teleop/core/blocks.h"
 
 namespace teleop::test {
@@ -40,12 +41,7 @@ class AdapterTest : public ::testing::Test {
 
 /// The message of the ConfigError `f` throws; "" when it throws none.
 inline std::string config_error(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const ConfigError& e) {
-    return e.what();
-  }
-  return "";
+  return error_text<ConfigError>(f);
 }
 
 }  // namespace teleop::test

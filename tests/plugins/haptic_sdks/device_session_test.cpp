@@ -5,9 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <sstream>
 
 #include "builtin_registry.h"
 #include "fake_dhd_control.h"
@@ -19,6 +17,7 @@
 #include "teleop/engine/session.h"
 #include "teleop/openhaptics/openhaptics_device.h"
 #ifdef TELEOP_HAVE_SIMBODY_ARM
+#include "file_text.h"
 #include "teleop/remote_simbody_arm/remote_simbody_arm.h"
 #endif
 
@@ -26,6 +25,7 @@ namespace teleop {
 namespace {
 
 namespace fs = std::filesystem;
+using test::file_text;
 
 Device* g_dhd = nullptr;  ///< the dhd device the registry made last (its servo runs manually)
 
@@ -90,13 +90,6 @@ RunResult run(const Scenario& sc, const BlockRegistry& reg, const Hand& hand,
   return r;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 /// Checks the controlled stop after the device failed at `fail_tick`.
 void expect_controlled_stop(const RunResult& r, std::int64_t fail_tick,
                             const std::string& sdk_text) {
@@ -131,7 +124,7 @@ void expect_controlled_stop(const RunResult& r, std::int64_t fail_tick,
     ASSERT_EQ(x.p_h, held.p_h) << k;
   }
   EXPECT_EQ(r.outcome, Outcome::kSuccess);  // the run goes on, robot compliant at the reference
-  const std::string events = slurp(r.dir / "events.jsonl");
+  const std::string events = file_text(r.dir / "events.jsonl");
   EXPECT_NE(events.find("\"check\": \"device_error\""), std::string::npos) << events;
   EXPECT_NE(events.find("\"message\": \"" + sdk_text), std::string::npos) << events;
 }

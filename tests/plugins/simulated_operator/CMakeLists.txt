@@ -5,7 +5,7 @@ add_executable(operator_tests
   device_test.cpp
   population_test.cpp
 )
-target_link_libraries(operator_tests PRIVATE teleop_operator GTest::gtest_main)
+target_link_libraries(operator_tests PRIVATE teleop_operator teleop_test_helpers GTest::gtest_main)
 gtest_discover_tests(operator_tests DISCOVERY_TIMEOUT 60)
 
 # Prints freehand calibration figures for a range of seeds (used to tune docs/operator.md).

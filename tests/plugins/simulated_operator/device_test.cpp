@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 
+#include "error_text.h"
 #include "teleop/operator/simulated_operator.h"
 
 namespace teleop::op {
@@ -51,31 +52,24 @@ std::function<Vec3(int, const DeviceSample&)> wall(double z_start, double k) {
 }
 
 TEST(OperatorDevice, FactoryValidatesAndNamesTheKey) {
+  struct BadRange {
+    const char* key;
+    Vec3 value;
+    const char* named;
+  };
+  const BadRange cases[] = {
+      {"population.delay", Vec3(0.3, 0.2, 0.25), "population.delay"},  // low above most likely
+      {"population.letter_height", Vec3(0.02, 0.03, 2.0), "letter_height"},  // out of range
+      // 6 * 0.25 s: the delayed loop oscillates
+      {"population.gain", Vec3(4, 5, 6), "population.gain"},
+  };
+  for (const BadRange& c : cases) {
+    ParamValues v = defaults();
+    v.set_vec3(c.key, c.value);
+    const std::string msg = test::error_text<ConfigError>([&] { make(v, 1); }, "accepted");
+    EXPECT_NE(msg.find(c.named), std::string::npos) << c.key << ": " << msg;
+  }
   ParamValues v = defaults();
-  v.set_vec3("population.delay", Vec3(0.3, 0.2, 0.25));  // low above most likely
-  try {
-    make(v, 1);
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("population.delay"), std::string::npos);
-  }
-  v = defaults();
-  v.set_vec3("population.letter_height", Vec3(0.02, 0.03, 2.0));  // out of range
-  try {
-    make(v, 1);
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("letter_height"), std::string::npos);
-  }
-  v = defaults();
-  v.set_vec3("population.gain", Vec3(4, 5, 6));  // 6 * 0.25 s: the delayed loop oscillates
-  try {
-    make(v, 1);
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("population.gain"), std::string::npos);
-  }
-  v = defaults();
   v.set_text("font", "gothiceng");  // not a single-stroke font
   EXPECT_THROW(make(v, 1), ConfigError);
 }
