@@ -3,14 +3,13 @@
 #include <gtest/gtest.h>
 
 #include <QFile>
-#include <QImage>
 #include <QRegularExpression>
-#include <QSet>
 #include <QString>
 #include <cstdlib>
 
 #include "batch_data.h"
 #include "html_report.h"
+#include "plausible_png.h"
 #include "report_figures.h"
 
 using namespace teleop::report;
@@ -66,15 +65,7 @@ TEST(ReportImages, EveryImageIsAPlausiblePng) {
     QFile png(dir + '/' + src);
     ASSERT_TRUE(png.open(QIODevice::ReadOnly));
     EXPECT_TRUE(png.read(8).startsWith("\x89PNG\r\n\x1a\n"));
-    QImage image(dir + '/' + src);
-    ASSERT_FALSE(image.isNull());
-    EXPECT_GE(image.width(), 1000);
-    EXPECT_GE(image.height(), 500);
-    QSet<QRgb> colours;
-    for (int y = 0; y < image.height(); y += 3) {
-      for (int x = 0; x < image.width(); x += 3) colours.insert(image.pixel(x, y));
-    }
-    EXPECT_GE(colours.size(), 200) << "looks like a blank or flat image";
+    test::expect_plausible_png(dir + '/' + src);
     ++images;
   }
   const char* min_images = std::getenv("TELEOP_REPORT_MIN_IMAGES");

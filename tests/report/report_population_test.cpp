@@ -4,8 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
-#include <QImage>
-#include <QSet>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -15,6 +13,7 @@
 #include "batch_data.h"
 #include "html_population.h"
 #include "html_report.h"
+#include "plausible_png.h"
 #include "population_report.h"
 #include "report_figures.h"
 
@@ -112,20 +111,6 @@ std::string synthetic_batch(const std::string& name, const std::string& claims) 
   }
   csv << "freehand,0,1,success,0.6,1.5,-11.8,0.15,7\n";
   return dir.string();
-}
-
-/// A PNG of at least 1000 x 500 px with many colours (not blank).
-void expect_plausible_png(const std::string& path) {
-  SCOPED_TRACE(path);
-  QImage image(QString::fromStdString(path));
-  ASSERT_FALSE(image.isNull());
-  EXPECT_GE(image.width(), 1000);
-  EXPECT_GE(image.height(), 500);
-  QSet<QRgb> colours;
-  for (int y = 0; y < image.height(); y += 3) {
-    for (int x = 0; x < image.width(); x += 3) colours.insert(image.pixel(x, y));
-  }
-  EXPECT_GE(colours.size(), 200);
 }
 
 bool has_figure(const ReportFigures& f, const QString& file) {
@@ -312,7 +297,7 @@ TEST(PopulationFigures, WrittenForASyntheticBatchWithClaims) {
                            "paired-md_N-C-virtual-feedback-saturation-vs-B-virtual-feedback.png",
                            "outcome-counts.png"}) {
     EXPECT_TRUE(has_figure(f, QString::fromLatin1(file))) << file;
-    expect_plausible_png(dir + "/figures/" + file);
+    test::expect_plausible_png(QString::fromStdString(dir + "/figures/" + file));
   }
   // The paired entry naming a scenario the batch did not run is listed as not drawn.
   EXPECT_TRUE(std::any_of(f.missing.begin(), f.missing.end(), [](const QString& m) {

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include "alloc_guard.h"
+#include "press_loop.h"
 #include "teleop/measured_cosh/measured_cosh.h"
 #include "teleop/no_feedback/no_feedback.h"
 #include "teleop/virtual_spring_damper/virtual_spring_damper.h"
@@ -24,24 +25,7 @@ TEST(AllocGuard, ControllerStepAndResetDoNotAllocate) {
   ParamValues v = admittance_values(true);
   v.set_scalar("tool.mass", 0.3);
   auto ctrl = admittance::make_controller(v, BlockContext{});
-  const Quat q = tool_down();
-  ControllerInputs in;
-  in.q_h = in.q_e = q;
-  ControllerOutputs out;
-  Vec3 p(0.3, 0.0, 0.01);
-  std::size_t count = 0;
-  {
-    AllocGuard guard;
-    ctrl->reset({p, q});
-    for (int i = 0; i < 6000; ++i) {  // press, saturate, release
-      in.p_h = Vec3(0.3, 0.0, 0.01 - 0.04 * std::sin(i * 1e-3));
-      in.sensor = wall.sensor(p, q);
-      ctrl->step(in, out);
-      p = out.p_c;
-    }
-    count = guard.count();
-  }
-  EXPECT_EQ(count, 0u);
+  EXPECT_EQ(press_loop_allocations(*ctrl, wall, Vec3(0.3, 0.0, 0.01), tool_down(), 6000), 0u);
 }
 
 TEST(AllocGuard, FeedbackStepsDoNotAllocate) {

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "alloc_guard.h"
+#include "press_loop.h"
 #include "teleop/admittance/controller.h"
 #include "teleop/estimated_bound/controller.h"
 
@@ -141,24 +141,8 @@ TEST(EstimatedBoundController, StepDoesNotAllocate) {
   v.set_scalar("tracking.bandwidth", 30.0);
   v.set_scalar("tracking.compliance", 9.5e-6);
   auto ctrl = make_controller(v, BlockContext{});
-  const Quat q = tool_down();
-  ControllerInputs in;
-  in.q_h = in.q_e = q;
-  ControllerOutputs out;
-  Vec3 p(0.0, 0.0, 0.005);
-  std::size_t count = 0;
-  {
-    test::AllocGuard guard;
-    ctrl->reset({p, q});
-    for (int i = 0; i < 3000; ++i) {
-      in.p_h = Vec3(0.0, 0.0, 0.005 - 0.04 * std::sin(i * 1e-3));
-      in.sensor = plane.sensor(p, q);
-      ctrl->step(in, out);
-      p = out.p_c;
-    }
-    count = guard.count();
-  }
-  EXPECT_EQ(count, 0u);
+  EXPECT_EQ(test::press_loop_allocations(*ctrl, plane, Vec3(0.0, 0.0, 0.005), tool_down(), 3000),
+            0u);
 }
 
 }  // namespace

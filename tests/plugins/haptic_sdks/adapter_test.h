@@ -3,10 +3,14 @@
 // reset around each test, the adapter opened on the manual clock, one servo cycle then a read.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <string>
+#include <thread>
 
+#include "alloc_guard.h"
 #include "error_text.h"
 #include "teleop/core/blocks.h"
 
@@ -36,6 +40,36 @@ class AdapterTest : public ::testing::Test {
   static Vec3 fake_force() {
     const auto f = Sdk::observed().force;
     return Vec3(f[0], f[1], f[2]);
+  }
+  /// Heap allocations of 1000 ticks' read() and write() on `d`.
+  static std::size_t tick_allocations(Device& d) {
+    DeviceSample s;
+    AllocGuard guard;
+    for (int k = 0; k < 1000; ++k) {
+      d.read(k, s);
+      d.write(Vec3(0.001 * k, 0, 0));
+    }
+    return guard.count();
+  }
+  /// 200 ticks, ~1 ms apart, against the adapter's servo thread running on its own: tick k reads
+  /// a sample and commands 0.01 k N along `hb_axis` of H_b. Checks after each tick that the fake
+  /// renders, along `sdk_axis` of the SDK's frame, the newest command or one at most 50 ticks
+  /// old. Returns how many samples were invalid (stale).
+  static int ramp_against_the_servo_thread(Device& d, int hb_axis, int sdk_axis) {
+    int invalid = 0;
+    for (int k = 0; k < 200; ++k) {
+      DeviceSample s;
+      d.read(k, s);
+      invalid += !s.valid;
+      Vec3 command = Vec3::Zero();
+      command[hb_axis] = 0.01 * k;
+      d.write(command);
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+      const double rendered = fake_force()[sdk_axis];
+      EXPECT_TRUE(rendered <= 0.01 * k + 1e-12 && rendered >= 0.01 * (k - 50))
+          << k << " " << rendered;
+    }
+    return invalid;
   }
 };
 

@@ -7,7 +7,6 @@
 #include <thread>
 
 #include "adapter_test.h"
-#include "alloc_guard.h"
 #include "fake_dhd_control.h"
 #include "manual_clock.h"
 #include "teleop/dhd/dhd_device.h"
@@ -172,13 +171,7 @@ TEST_F(Dhd, AnUnpluggedDeviceZeroesTheForceAndReportsTheSdksText) {
 TEST_F(Dhd, ReadAndWriteNeverCallTheSdkNorAllocate) {
   auto d = open();
   const long positions = fake_dhd::observed().position_calls;
-  DeviceSample s;
-  test::AllocGuard guard;
-  for (int k = 0; k < 1000; ++k) {
-    d->read(k, s);
-    d->write(Vec3(0.001 * k, 0, 0));
-  }
-  EXPECT_EQ(guard.count(), 0u);
+  EXPECT_EQ(tick_allocations(*d), 0u);
   EXPECT_EQ(fake_dhd::observed().position_calls, positions);
 }
 
@@ -222,18 +215,7 @@ TEST_F(Dhd, AFasterServoThreadRendersTheNewestCommand) {
   v.set_scalar("stale_timeout", 0.05);
   auto d = dhd::create_device(v, BlockContext{});
   const long calls0 = fake_dhd::observed().set_force_calls;
-  int invalid = 0;
-  for (int k = 0; k < 200; ++k) {
-    DeviceSample s;
-    d->read(k, s);
-    invalid += !s.valid;
-    d->write(Vec3(0.01 * k, 0, 0));  // H_b x = DHD y
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    const double rendered = fake_force().y();
-    EXPECT_TRUE(rendered <= 0.01 * k + 1e-12 && rendered >= 0.01 * (k - 50))
-        << k << " " << rendered;
-  }
-  EXPECT_EQ(invalid, 0);
+  EXPECT_EQ(ramp_against_the_servo_thread(*d, 0, 1), 0);  // H_b x = DHD y
   EXPECT_GT(fake_dhd::observed().set_force_calls - calls0, 2 * 200);
 }
 

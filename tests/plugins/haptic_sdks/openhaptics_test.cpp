@@ -1,12 +1,9 @@
 // The `openhaptics` adapter, built from plugins/device_openhaptics against the fake HD API.
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
-#include <thread>
 
 #include "adapter_test.h"
-#include "alloc_guard.h"
 #include "fake_hd_control.h"
 #include "manual_clock.h"
 #include "teleop/openhaptics/openhaptics_device.h"
@@ -218,13 +215,7 @@ TEST_F(OpenHaptics, ReadAndWriteNeverCallTheSdkNorAllocate) {
   auto d = open();
   fake_hd::run_cycles(1);
   const long before = fake_hd::observed().frames;
-  DeviceSample s;
-  test::AllocGuard guard;
-  for (int k = 0; k < 1000; ++k) {
-    d->read(k, s);
-    d->write(Vec3(0.001 * k, 0, 0));
-  }
-  EXPECT_EQ(guard.count(), 0u);
+  EXPECT_EQ(tick_allocations(*d), 0u);
   EXPECT_EQ(fake_hd::observed().frames, before);  // no servo cycle ran from the tick side
   EXPECT_EQ(fake_hd::observed().calls_outside_frame, 0);
 }
@@ -252,19 +243,8 @@ TEST_F(OpenHaptics, AFasterServoThreadRendersTheNewestCommand) {
   ParamValues v;
   v.set_scalar("stale_timeout", 0.05);  // the shared test machine is noisy
   auto d = create_device(v, BlockContext{}, real_clock);
-  int invalid = 0;
   const long frames0 = fake_hd::observed().frames;
-  for (int k = 0; k < 200; ++k) {
-    DeviceSample s;
-    d->read(k, s);
-    invalid += !s.valid;
-    d->write(Vec3(0, 0, 0.01 * k));
-    std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    const double rendered = fake_force().z();
-    EXPECT_TRUE(rendered <= 0.01 * k + 1e-12 && rendered >= 0.01 * (k - 50))
-        << k << " " << rendered;
-  }
-  EXPECT_EQ(invalid, 0);
+  EXPECT_EQ(ramp_against_the_servo_thread(*d, 2, 2), 0);
   EXPECT_GT(fake_hd::observed().frames - frames0, 2 * 200);
 }
 
