@@ -35,28 +35,28 @@ if(NOT XVFB_RUN)
   message(STATUS "tests/gui: xvfb-run not found, GUI test not registered")
   return()
 endif()
-add_test(NAME gui.MainWindow
-         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_gui>)
-teleop_test_timeout(180 gui.MainWindow)
-set_tests_properties(gui.MainWindow PROPERTIES LABELS gui
-  ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-config")
-add_test(NAME gui.LiveApply
-         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_gui_live>)
-teleop_test_timeout(120 gui.LiveApply)
-set_tests_properties(gui.LiveApply PROPERTIES LABELS gui
-  ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-live;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-live-config")
-add_test(NAME gui.Console
-         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_gui_console>)
-set_tests_properties(gui.Console PROPERTIES LABELS gui
-  ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-console;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-console-config;TELEOP_GUI_SHOTS=${CMAKE_CURRENT_BINARY_DIR}/shots")
+# gui_test(NAME TARGET XDG [SECONDS s] [ENV VAR=value...]): ctest NAME runs TARGET under Xvfb at
+# 1280x800 with its own XDG data and config homes (XDG, XDG-config in this build folder), so the
+# tests' saved settings and scenarios never meet.
+function(gui_test name target xdg)
+  cmake_parse_arguments(arg "" "SECONDS" "ENV" ${ARGN})
+  add_test(NAME ${name}
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:${target}>)
+  set(env "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/${xdg}"
+          "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/${xdg}-config" ${arg_ENV})
+  set_tests_properties(${name} PROPERTIES LABELS gui ENVIRONMENT "${env}")
+  if(arg_SECONDS)
+    teleop_test_timeout(${arg_SECONDS} ${name})
+  endif()
+endfunction()
+gui_test(gui.MainWindow test_gui xdg SECONDS 180)
+gui_test(gui.LiveApply test_gui_live xdg-live SECONDS 120)
+gui_test(gui.Console test_gui_console xdg-console
+         ENV "TELEOP_GUI_SHOTS=${CMAKE_CURRENT_BINARY_DIR}/shots")
 execute_process(COMMAND /usr/bin/python3 -c "import h5py, numpy" RESULT_VARIABLE h5py_missing
                 OUTPUT_QUIET ERROR_QUIET)
 if(h5py_missing)
   message(STATUS "tests/gui: /usr/bin/python3 has no h5py (python3-h5py): gui.Recording skipped")
   return()
 endif()
-add_test(NAME gui.Recording
-         COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x800x24" $<TARGET_FILE:test_gui_recording>)
-teleop_test_timeout(120 gui.Recording)
-set_tests_properties(gui.Recording PROPERTIES LABELS gui
-  ENVIRONMENT "XDG_DATA_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-rec;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/xdg-rec-config")
+gui_test(gui.Recording test_gui_recording xdg-rec SECONDS 120)

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "alloc_guard.h"
 
@@ -14,13 +16,30 @@ struct Sample {
   std::int64_t sent_at = 0;
 };
 
+/// A channel of Samples driven one tick at a time, as the session does: tick k sends the sample
+/// of tick k (sequence number k + 1), then takes what arrives.
+class TickedChannel {
+ public:
+  TickedChannel(const ChannelParams& p, std::uint64_t seed) : channel_(p, seed) {}
+  /// Runs tick `k`; the send tick of the sample delivered in it, if any.
+  std::optional<std::int64_t> tick(std::int64_t k) {
+    channel_.push(k, static_cast<std::uint64_t>(k + 1), {k});
+    Sample out;
+    if (!channel_.pop(k, out)) return std::nullopt;
+    return out.sent_at;
+  }
+  const ChannelStats& stats() const { return channel_.stats(); }
+
+ private:
+  Channel<Sample> channel_;
+};
+
 TEST(Channel, IdealChannelDeliversInTheSameTick) {
-  Channel<Sample> c({}, 1);
-  Sample out;
+  TickedChannel c({}, 1);
   for (std::int64_t k = 0; k < 100; ++k) {
-    c.push(k, static_cast<std::uint64_t>(k + 1), {k});
-    ASSERT_TRUE(c.pop(k, out));
-    EXPECT_EQ(out.sent_at, k);
+    const std::optional<std::int64_t> got = c.tick(k);
+    ASSERT_TRUE(got);
+    EXPECT_EQ(*got, k);
   }
   EXPECT_EQ(c.stats().delivered, 100);
 }
@@ -28,14 +47,12 @@ TEST(Channel, IdealChannelDeliversInTheSameTick) {
 TEST(Channel, ConstantDelayIsExactInTicks) {
   ChannelParams p;
   p.delay_ticks = 7;
-  Channel<Sample> c(p, 1);
-  Sample out;
+  TickedChannel c(p, 1);
   for (std::int64_t k = 0; k < 200; ++k) {
-    c.push(k, static_cast<std::uint64_t>(k + 1), {k});
-    const bool got = c.pop(k, out);
-    EXPECT_EQ(got, k >= 7) << k;
+    const std::optional<std::int64_t> got = c.tick(k);
+    EXPECT_EQ(got.has_value(), k >= 7) << k;
     if (got) {
-      EXPECT_EQ(out.sent_at, k - 7);
+      EXPECT_EQ(*got, k - 7);
     }
   }
 }
@@ -44,17 +61,15 @@ TEST(Channel, JitterStaysInRangeAndStaleSamplesAreDropped) {
   ChannelParams p;
   p.delay_ticks = 5;
   p.jitter_ticks = 10;
-  Channel<Sample> c(p, 42);
-  Sample out;
+  TickedChannel c(p, 42);
   std::int64_t last = -1;
   for (std::int64_t k = 0; k < 20000; ++k) {
-    c.push(k, static_cast<std::uint64_t>(k + 1), {k});
-    if (c.pop(k, out)) {
-      const std::int64_t age = k - out.sent_at;
+    if (const std::optional<std::int64_t> sent_at = c.tick(k)) {
+      const std::int64_t age = k - *sent_at;
       EXPECT_GE(age, 5);
       EXPECT_LE(age, 15);
-      EXPECT_GT(out.sent_at, last);  // never older than what was already delivered
-      last = out.sent_at;
+      EXPECT_GT(*sent_at, last);  // never older than what was already delivered
+      last = *sent_at;
     }
   }
   EXPECT_GT(c.stats().stale, 0);
@@ -65,13 +80,9 @@ TEST(Channel, JitterStaysInRangeAndStaleSamplesAreDropped) {
 TEST(Channel, IidLossMatchesItsProbability) {
   ChannelParams p;
   p.loss = 0.1;
-  Channel<Sample> c(p, 3);
-  Sample out;
+  TickedChannel c(p, 3);
   const int n = 100000;
-  for (int k = 0; k < n; ++k) {
-    c.push(k, static_cast<std::uint64_t>(k + 1), {k});
-    c.pop(k, out);
-  }
+  for (int k = 0; k < n; ++k) c.tick(k);
   // Binomial: sd = sqrt(n p (1 - p)) = 95; allow 5 sd.
   EXPECT_NEAR(static_cast<double>(c.stats().lost), 0.1 * n, 5 * 95.0);
   EXPECT_EQ(c.stats().lost + c.stats().delivered, n);
@@ -82,13 +93,11 @@ TEST(Channel, GilbertElliottBurstsHaveTheExpectedLengthAndRate) {
   p.burst_enter = 0.01;
   p.burst_exit = 0.2;  // mean burst 1 / 0.2 = 5 packets
   p.burst_loss = 1.0;
-  Channel<Sample> c(p, 9);
-  Sample out;
+  TickedChannel c(p, 9);
   const int n = 200000;
   int bursts = 0, run = 0;
   for (int k = 0; k < n; ++k) {
-    c.push(k, static_cast<std::uint64_t>(k + 1), {k});
-    if (c.pop(k, out)) {
+    if (c.tick(k)) {
       if (run > 0) ++bursts;
       run = 0;
     } else {
@@ -106,13 +115,9 @@ TEST(Channel, SameSeedSameLossesOtherSeedOtherLosses) {
   p.loss = 0.3;
   p.jitter_ticks = 3;
   const auto pattern = [&](std::uint64_t seed) {
-    Channel<Sample> c(p, seed);
-    Sample out;
+    TickedChannel c(p, seed);
     std::vector<std::int64_t> got;
-    for (int k = 0; k < 2000; ++k) {
-      c.push(k, static_cast<std::uint64_t>(k + 1), {k});
-      got.push_back(c.pop(k, out) ? out.sent_at : -1);
-    }
+    for (int k = 0; k < 2000; ++k) got.push_back(c.tick(k).value_or(-1));
     return got;
   };
   EXPECT_EQ(pattern(5), pattern(5));
@@ -125,13 +130,9 @@ TEST(Channel, PushAndPopNeverAllocate) {
   p.jitter_ticks = 20;
   p.loss = 0.1;
   p.burst_enter = 0.01;
-  Channel<Sample> c(p, 1);
-  Sample out;
+  TickedChannel c(p, 1);
   test::AllocGuard guard;
-  for (int k = 0; k < 5000; ++k) {
-    c.push(k, static_cast<std::uint64_t>(k + 1), {k});
-    c.pop(k, out);
-  }
+  for (int k = 0; k < 5000; ++k) c.tick(k);
   EXPECT_EQ(guard.count(), 0u);
 }
 

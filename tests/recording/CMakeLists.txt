@@ -74,13 +74,19 @@ set_tests_properties(hdf5.counterfactual_reproducible PROPERTIES
 h5_cli(export_csv 0 "exported +6000 rows" ${exe} --export-csv ${out}/ep.h5 --out ${out}/ep.csv)
 set_tests_properties(hdf5.export_csv PROPERTIES FIXTURES_REQUIRED hdf5_episode)
 
-# Bad input: exit 2, naming the file and the dataset.
-h5_cli(bad_not_hdf5 2 "not_hdf5.h5: cannot open the episode: not an HDF5 file"
-       ${run} --out ${out}/bad1 --replay-device ${out}/bad/not_hdf5.h5)
-h5_cli(bad_missing_file 2 "nope.h5: cannot open the episode: no such file"
-       ${run} --out ${out}/bad2 --replay-device ${out}/bad/nope.h5)
-h5_cli(bad_export_not_hdf5 2 "not_hdf5.h5: cannot open the episode: not an HDF5 file"
-       ${exe} --export-csv ${out}/bad/not_hdf5.h5 --out ${out}/bad/x.csv)
+# Bad input: exit 2, naming the file and the dataset. The broken episodes are in ${out}/bad.
+# h5_bad_replay(NAME FILE REGEX): hdf5.NAME replays ${out}/bad/FILE and fails with REGEX.
+function(h5_bad_replay name file regex)
+  h5_cli(${name} 2 "${regex}" ${run} --out ${out}/${name} --replay-device ${out}/bad/${file})
+endfunction()
+# h5_bad_export(NAME FILE REGEX): hdf5.NAME exports ${out}/bad/FILE to CSV and fails with REGEX.
+function(h5_bad_export name file regex)
+  h5_cli(${name} 2 "${regex}" ${exe} --export-csv ${out}/bad/${file} --out ${out}/bad/${name}.csv)
+endfunction()
+h5_bad_replay(bad_not_hdf5 not_hdf5.h5 "not_hdf5.h5: cannot open the episode: not an HDF5 file")
+h5_bad_replay(bad_missing_file nope.h5 "nope.h5: cannot open the episode: no such file")
+h5_bad_export(bad_export_not_hdf5 not_hdf5.h5
+              "not_hdf5.h5: cannot open the episode: not an HDF5 file")
 
 if(h5py_missing)
   message(STATUS "tests/recording: /usr/bin/python3 has no h5py/numpy (python3-h5py): h5py tests skipped")
@@ -104,13 +110,12 @@ teleop_test_timeout(60 hdf5.sigkill)
 
 add_test(NAME hdf5.make_bad COMMAND ${py} ${here}/make_bad.py ${out}/ep.h5 ${out}/bad)
 set_tests_properties(hdf5.make_bad PROPERTIES FIXTURES_REQUIRED hdf5_episode FIXTURES_SETUP hdf5_bad)
-h5_cli(bad_truncated 2 "truncated.h5: cannot open the episode: truncated or corrupt HDF5 file"
-       ${run} --out ${out}/bad3 --replay-device ${out}/bad/truncated.h5)
-h5_cli(bad_missing_dataset 2 "missing.h5: dataset '/raw/stylus' is missing"
-       ${run} --out ${out}/bad4 --replay-device ${out}/bad/missing.h5)
-h5_cli(bad_shape 2 "badshape.h5: dataset '/raw/stylus': expected shape \\(N, 3\\), got \\(6000, 2\\)"
-       ${run} --out ${out}/bad5 --replay-device ${out}/bad/badshape.h5)
-h5_cli(bad_export_truncated 2 "truncated.h5: cannot open the episode: truncated or corrupt"
-       ${exe} --export-csv ${out}/bad/truncated.h5 --out ${out}/bad/y.csv)
+h5_bad_replay(bad_truncated truncated.h5
+              "truncated.h5: cannot open the episode: truncated or corrupt HDF5 file")
+h5_bad_replay(bad_missing_dataset missing.h5 "missing.h5: dataset '/raw/stylus' is missing")
+h5_bad_replay(bad_shape badshape.h5
+              "badshape.h5: dataset '/raw/stylus': expected shape \\(N, 3\\), got \\(6000, 2\\)")
+h5_bad_export(bad_export_truncated truncated.h5
+              "truncated.h5: cannot open the episode: truncated or corrupt")
 set_tests_properties(hdf5.bad_truncated hdf5.bad_missing_dataset hdf5.bad_export_truncated hdf5.bad_shape
                      hdf5.bad_not_hdf5 hdf5.bad_export_not_hdf5 PROPERTIES FIXTURES_REQUIRED hdf5_bad)
