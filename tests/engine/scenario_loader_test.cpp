@@ -22,6 +22,15 @@ std::string error_of(const std::string& yaml, const std::vector<std::string>& se
   return "no error";
 }
 
+/// Loading `yaml` (with `sets`) fails with a ScenarioError whose message holds every one of
+/// `parts`.
+void expect_error(const std::string& yaml, std::initializer_list<const char*> parts,
+                  const std::vector<std::string>& sets = {}) {
+  SCOPED_TRACE(yaml);
+  const std::string msg = error_of(yaml, sets);
+  for (const char* part : parts) EXPECT_NE(msg.find(part), std::string::npos) << msg;
+}
+
 TEST(ScenarioLoader, LoadsTheDemoWithEveryDefaultFilledIn) {
   const Scenario s = load_scenario(kDemo, {}, test::builtin_registry());
   EXPECT_EQ(s.name, "Ideal wall demo");
@@ -36,62 +45,44 @@ TEST(ScenarioLoader, LoadsTheDemoWithEveryDefaultFilledIn) {
 }
 
 TEST(ScenarioLoader, SyntaxErrorsNameTheLine) {
-  const std::string msg = error_of("name: x\ncontroller: { plugin: admittance\nfeedback: 3\n");
-  EXPECT_NE(msg.find("test.yaml:"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("YAML syntax error"), std::string::npos) << msg;
+  expect_error("name: x\ncontroller: { plugin: admittance\nfeedback: 3\n",
+               {"test.yaml:", "YAML syntax error"});
 }
 
 TEST(ScenarioLoader, UnknownKeysAreErrorsWithASuggestion) {
-  const std::string msg = error_of("name: x\ncontroller:\n  plugin: admittance\n  stifness: 3\n");
-  EXPECT_NE(msg.find("test.yaml:4:3"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("controller.stifness"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("did you mean 'stiffness'"), std::string::npos) << msg;
+  expect_error("name: x\ncontroller:\n  plugin: admittance\n  stifness: 3\n",
+               {"test.yaml:4:3", "controller.stifness", "did you mean 'stiffness'"});
 }
 
 TEST(ScenarioLoader, NestedKeysAreValidatedToo) {
-  const std::string msg =
-      error_of("controller:\n  saturation: { enabled: true, treshold: [1, 2, 3] }\n");
-  EXPECT_NE(msg.find("controller.saturation.treshold"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("did you mean 'threshold'"), std::string::npos) << msg;
+  expect_error("controller:\n  saturation: { enabled: true, treshold: [1, 2, 3] }\n",
+               {"controller.saturation.treshold", "did you mean 'threshold'"});
 }
 
 TEST(ScenarioLoader, UnknownSectionsAreErrors) {
-  const std::string msg = error_of("name: x\nfeedbak: {}\n");
-  EXPECT_NE(msg.find("test.yaml:2:1"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("did you mean 'feedback'"), std::string::npos) << msg;
+  expect_error("name: x\nfeedbak: {}\n", {"test.yaml:2:1", "did you mean 'feedback'"});
 }
 
 TEST(ScenarioLoader, WrongTypesSayWhatWasExpected) {
-  std::string msg = error_of("controller: { stiffness: [1, 2] }\n");
-  EXPECT_NE(msg.find("controller.stiffness"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("list of 3 numbers"), std::string::npos) << msg;
-  msg = error_of("duration: soon\n");
-  EXPECT_NE(msg.find("key 'duration'"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("expected a number"), std::string::npos) << msg;
-  msg = error_of("controller: { saturation: { enabled: maybe } }\n");
-  EXPECT_NE(msg.find("true or false"), std::string::npos) << msg;
-  msg = error_of("mapping: { rotation: [[1, 0, 0], [0, 1, 0]] }\n");
-  EXPECT_NE(msg.find("3 rows of 3 numbers"), std::string::npos) << msg;
+  expect_error("controller: { stiffness: [1, 2] }\n",
+               {"controller.stiffness", "list of 3 numbers"});
+  expect_error("duration: soon\n", {"key 'duration'", "expected a number"});
+  expect_error("controller: { saturation: { enabled: maybe } }\n", {"true or false"});
+  expect_error("mapping: { rotation: [[1, 0, 0], [0, 1, 0]] }\n", {"3 rows of 3 numbers"});
 }
 
 TEST(ScenarioLoader, OutOfRangeValuesAreRejected) {
-  std::string msg = error_of("filter: { window: 0 }\n");
-  EXPECT_NE(msg.find("test.yaml:1:19"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("outside the range [1, 10000]"), std::string::npos) << msg;
-  msg = error_of("rate_hz: 1000.5\n");
-  EXPECT_NE(msg.find("integer"), std::string::npos) << msg;
+  expect_error("filter: { window: 0 }\n", {"test.yaml:1:19", "outside the range [1, 10000]"});
+  expect_error("rate_hz: 1000.5\n", {"integer"});
 }
 
 TEST(ScenarioLoader, UnknownPluginsListTheAvailableOnes) {
-  const std::string msg = error_of("feedback: { plugin: virtual_spring }\n");
-  EXPECT_NE(msg.find("feedback.plugin"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("available: measured_cosh, none, virtual_spring_damper"), std::string::npos)
-      << msg;
+  expect_error("feedback: { plugin: virtual_spring }\n",
+               {"feedback.plugin", "available: measured_cosh, none, virtual_spring_damper"});
 }
 
 TEST(ScenarioLoader, ImproperRotationIsRejected) {
-  const std::string msg = error_of("mapping: { rotation: [[1, 0, 0], [0, 1, 0], [0, 0, -1]] }\n");
-  EXPECT_NE(msg.find("mapping.rotation"), std::string::npos) << msg;
+  expect_error("mapping: { rotation: [[1, 0, 0], [0, 1, 0], [0, 0, -1]] }\n", {"mapping.rotation"});
 }
 
 TEST(ScenarioLoader, SetOverridesAnyKey) {
@@ -105,11 +96,9 @@ TEST(ScenarioLoader, SetOverridesAnyKey) {
 }
 
 TEST(ScenarioLoader, BadOverridesNameTheCommandLine) {
-  std::string msg = error_of("", {"controller.stifness=3"});
-  EXPECT_NE(msg.find("--set controller.stifness"), std::string::npos) << msg;
-  EXPECT_NE(msg.find("did you mean 'stiffness'"), std::string::npos) << msg;
-  msg = error_of("", {"noequals"});
-  EXPECT_NE(msg.find("key.path=value"), std::string::npos) << msg;
+  expect_error("", {"--set controller.stifness", "did you mean 'stiffness'"},
+               {"controller.stifness=3"});
+  expect_error("", {"key.path=value"}, {"noequals"});
 }
 
 TEST(ScenarioLoader, ResolvedYamlRoundTrips) {

@@ -26,6 +26,9 @@
 #include "teleop/host/plugin_host.h"
 
 using teleop::gui::MainWindow;
+using teleop::gui::test::graph_named;
+using teleop::gui::test::HeadlessRun;
+using teleop::gui::test::open_from_menu;
 
 namespace {
 int distinct_colours(const QImage& img, const QRect& r) {
@@ -37,11 +40,9 @@ int distinct_colours(const QImage& img, const QRect& r) {
 }
 }  // namespace
 
-class GuiTest : public QObject {
+class GuiTest : public teleop::gui::test::GuiTestCase {
   Q_OBJECT
  private slots:
-  void initTestCase() { teleop::gui::test::use_console_gl_format(); }
-
   void run_switch_pause_apply() {
     MainWindow w({});
     QVERIFY(teleop::gui::test::show_and_wait(w));
@@ -121,13 +122,8 @@ class GuiTest : public QObject {
     MainWindow w({});
     QVERIFY(teleop::gui::test::show_and_wait(w));
     QVERIFY(w.open_default_scenario());
-    QAction* open = nullptr;
-    for (QAction* a : w.scenario_actions()) {
-      if (a->text() == QStringLiteral("freehand")) open = a;
-    }
-    QVERIFY(open);
-    open->trigger();
-    QVERIFY2(w.last_error().isEmpty(), qPrintable(w.last_error()));
+    const QString opened = open_from_menu(w, QStringLiteral("freehand"));
+    QVERIFY2(opened.isEmpty(), qPrintable(opened));
     w.start();
     QTest::qWait(1500);
     w.pause();  // a pause, two single steps and a resume in the middle of the stroke
@@ -140,23 +136,15 @@ class GuiTest : public QObject {
     w.pause();
     QTest::qWait(200);
 
-    teleop::host::PluginHost host;
-    teleop::BlockRegistry registry;
-    host.load_all(teleop::host::PluginHost::search_path({}), registry);
-    const teleop::Scenario sc =
-        teleop::load_scenario(w.current_scenario_path().toStdString(), {}, registry);
-    teleop::Session ref(sc, registry, teleop::host::resource_dir().toStdString());
+    HeadlessRun headless(w);
+    teleop::Session& ref = headless.session();
     std::vector<double> f_ref;
     teleop::TickRecord r;
     while (!ref.finished() && ref.ticks_done() < 6000) {
       ref.tick(r);
       f_ref.push_back(r.f_ee[2]);
     }
-    QCPGraph* contact = nullptr;
-    for (int i = 0; i < w.plots()->force_plot()->graphCount(); ++i) {
-      QCPGraph* g = w.plots()->force_plot()->graph(i);
-      if (g->name().startsWith(QStringLiteral("contact f_ee"))) contact = g;
-    }
+    QCPGraph* contact = graph_named(w.plots()->force_plot(), QStringLiteral("contact f_ee"));
     QVERIFY(contact);
     int compared = 0, bad = 0, in_contact = 0;
     long long last_tick = -2;
@@ -239,13 +227,8 @@ class GuiTest : public QObject {
   void virtual_stylus_pad() {
     MainWindow w({});
     QVERIFY(teleop::gui::test::show_and_wait(w));
-    QAction* open = nullptr;
-    for (QAction* a : w.scenario_actions()) {
-      if (a->text() == QStringLiteral("virtual-stylus")) open = a;
-    }
-    QVERIFY(open);
-    open->trigger();
-    QVERIFY2(w.last_error().isEmpty(), qPrintable(w.last_error()));
+    const QString opened = open_from_menu(w, QStringLiteral("virtual-stylus"));
+    QVERIFY2(opened.isEmpty(), qPrintable(opened));
     QVERIFY(w.device_dock()->isVisible());
     QWidget* panel = w.device_panel();
     QVERIFY(panel);

@@ -34,6 +34,9 @@
 #include "teleop_panel.h"
 
 using teleop::gui::MainWindow;
+using teleop::gui::test::graph_named;
+using teleop::gui::test::HeadlessRun;
+using teleop::gui::test::open_from_menu;
 
 namespace {
 
@@ -50,18 +53,6 @@ void save_shot(MainWindow& w, const QString& name) {
   QVERIFY(w.grab().save(shot_path(name)));
 }
 
-QAction* scenario_action(const MainWindow& w, const QString& prefix) {
-  for (QAction* a : w.scenario_actions())
-    if (a->text().startsWith(prefix)) return a;
-  return nullptr;
-}
-
-QCPGraph* graph_named(QCustomPlot* p, const QString& prefix) {
-  for (int i = 0; i < p->graphCount(); ++i)
-    if (p->graph(i)->name().startsWith(prefix)) return p->graph(i);
-  return nullptr;
-}
-
 // Runs the loop until `done()` or `ms` elapse; true when done.
 template <typename F>
 bool run_until(F done, int ms) {
@@ -74,26 +65,18 @@ bool run_until(F done, int ms) {
 
 }  // namespace
 
-class ConsoleTest : public QObject {
+class ConsoleTest : public teleop::gui::test::GuiTestCase {
   Q_OBJECT
  private slots:
-  void initTestCase() { teleop::gui::test::use_console_gl_format(); }
-
   // B's contact force reaches far below the old fixed -16 N axis: the autoscaled axis must hold
   // every plotted point of the window, keep the freehand band in view, and stay put on Hold.
   void plots_autoscale_to_scenario_b() {
     MainWindow w({});
     QVERIFY(teleop::gui::test::show_and_wait(w));
-    QAction* b = scenario_action(w, QStringLiteral("B-"));
-    QVERIFY(b);
-    b->trigger();
-    QVERIFY2(w.last_error().isEmpty(), qPrintable(w.last_error()));
-    teleop::host::PluginHost host;
-    teleop::BlockRegistry registry;
-    host.load_all(teleop::host::PluginHost::search_path({}), registry);
-    const teleop::Scenario sc =
-        teleop::load_scenario(w.current_scenario_path().toStdString(), {}, registry);
-    teleop::Session s(sc, registry, teleop::host::resource_dir().toStdString());
+    const QString opened = open_from_menu(w, QStringLiteral("B-"));
+    QVERIFY2(opened.isEmpty(), qPrintable(opened));
+    HeadlessRun headless(w);
+    teleop::Session& s = headless.session();
     teleop::TickRecord r;
     while (!s.finished() && s.ticks_done() < 9000) {  // 9 s of B, straight into the plots
       s.tick(r);
@@ -294,17 +277,11 @@ class ConsoleTest : public QObject {
   void pre_start_view_is_the_initial_pose() {
     MainWindow w({});
     QVERIFY(teleop::gui::test::show_and_wait(w));
-    QAction* b = scenario_action(w, QStringLiteral("B-"));
-    QVERIFY(b);
-    b->trigger();
-    teleop::host::PluginHost host;
-    teleop::BlockRegistry registry;
-    host.load_all(teleop::host::PluginHost::search_path({}), registry);
-    const teleop::Scenario sc =
-        teleop::load_scenario(w.current_scenario_path().toStdString(), {}, registry);
-    teleop::Session s(sc, registry, teleop::host::resource_dir().toStdString());
+    const QString opened = open_from_menu(w, QStringLiteral("B-"));
+    QVERIFY2(opened.isEmpty(), qPrintable(opened));
+    HeadlessRun headless(w);
     teleop::TickRecord init;
-    s.initial_record(init);
+    headless.session().initial_record(init);
     QVERIFY(init.joint_count > 0);
     QCOMPARE(w.scene()->shown().joint_count, init.joint_count);
     for (int j = 0; j < init.joint_count; ++j)
@@ -338,10 +315,8 @@ class ConsoleTest : public QObject {
     QVERIFY(w.save_user_scenario(QStringLiteral("console test mine")));
     QVERIFY(QFile::exists(w.last_saved_scenario()));
     QVERIFY(w.last_saved_scenario().startsWith(MainWindow::user_scenario_dir()));
-    QAction* mine = scenario_action(w, QStringLiteral("console-test-mine"));
-    QVERIFY(mine);
-    mine->trigger();
-    QVERIFY2(w.last_error().isEmpty(), qPrintable(w.last_error()));
+    const QString opened = open_from_menu(w, QStringLiteral("console-test-mine"));
+    QVERIFY2(opened.isEmpty(), qPrintable(opened));
     QCOMPARE(w.scenario_name(), QStringLiteral("console test mine"));
     QFile::remove(w.last_saved_scenario());
   }

@@ -11,12 +11,10 @@
 
 using teleop::gui::MainWindow;
 
-class GuiLiveTest : public QObject {
+class GuiLiveTest : public teleop::gui::test::GuiTestCase {
   Q_OBJECT
 
  private slots:
-  void initTestCase() { teleop::gui::test::use_console_gl_format(); }
-
   void live_keys_apply_without_a_rebuild() {
     MainWindow w({});
     QVERIFY(teleop::gui::test::show_and_wait(w));

@@ -25,13 +25,10 @@
 
 using teleop::gui::MainWindow;
 
-class GuiRecordingTest : public QObject {
+class GuiRecordingTest : public teleop::gui::test::GuiTestCase {
   Q_OBJECT
  private slots:
-  void initTestCase() {
-    teleop::gui::test::use_console_gl_format();
-    QVERIFY(tmp_.isValid());
-  }
+  void initTestCase() { QVERIFY(tmp_.isValid()); }
 
   void record_from_gui_then_scrub_the_episode() {
     MainWindow w({});

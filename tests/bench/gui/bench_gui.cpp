@@ -23,6 +23,22 @@
 
 using namespace teleop;
 
+namespace {
+
+/// The 3D view's frame rate over 200 back-to-back synchronous repaints (fps).
+double max_scene_fps(gui::MainWindow& w) {
+  const int n = 200;
+  QElapsedTimer r;
+  r.start();
+  for (int i = 0; i < n; ++i) {
+    w.scene()->repaint();
+    QApplication::processEvents();
+  }
+  return n / (r.nsecsElapsed() * 1e-9);
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   QSurfaceFormat f = QSurfaceFormat::defaultFormat();
   f.setProfile(QSurfaceFormat::CompatibilityProfile);
@@ -99,28 +115,17 @@ int main(int argc, char** argv) {
                                    .arg(w.runner().overruns())));
 
   // Phase 3: maximum 3D frame rate (synchronous repaints) and plot repaint cost.
-  const int n = 200;
-  QElapsedTimer r;
-  r.start();
-  for (int i = 0; i < n; ++i) {
-    w.scene()->repaint();
-    QApplication::processEvents();
-  }
-  std::printf("3D view max      : %.1f fps at %dx%d (back-to-back repaints)\n",
-              n / (r.nsecsElapsed() * 1e-9), w.scene()->width(), w.scene()->height());
+  std::printf("3D view max      : %.1f fps at %dx%d (back-to-back repaints)\n", max_scene_fps(w),
+              w.scene()->width(), w.scene()->height());
   // The 3D view alone at the full 1280x800 window (docks hidden).
   for (QDockWidget* d : w.findChildren<QDockWidget*>()) d->hide();
   QTest::qWait(300);
-  r.restart();
-  for (int i = 0; i < n; ++i) {
-    w.scene()->repaint();
-    QApplication::processEvents();
-  }
-  std::printf("3D view max      : %.1f fps at %dx%d (docks hidden)\n",
-              n / (r.nsecsElapsed() * 1e-9), w.scene()->width(), w.scene()->height());
+  std::printf("3D view max      : %.1f fps at %dx%d (docks hidden)\n", max_scene_fps(w),
+              w.scene()->width(), w.scene()->height());
   for (QDockWidget* d : w.findChildren<QDockWidget*>()) d->show();
   QTest::qWait(300);
-  r.restart();
+  QElapsedTimer r;
+  r.start();
   for (int i = 0; i < 100; ++i) w.plots()->force_plot()->replot(QCustomPlot::rpImmediateRefresh);
   std::printf("force plot       : %.2f ms per immediate replot (%d points/graph)\n",
               r.nsecsElapsed() * 1e-6 / 100, w.plots()->point_count());

@@ -61,44 +61,45 @@ void BM_Tick(benchmark::State& st) {
       benchmark::Counter(static_cast<double>(st.iterations()) * 1e-3, benchmark::Counter::kIsRate);
 }
 
-void BM_SimbodyStep(benchmark::State& st) {
-  Fixture f(static_cast<int>(st.range(0)));
-  for (auto _ : st) {
-    st.PauseTiming();
-    f.next_command();
-    f.scene->update_reference(f.cmd);
-    st.ResumeTiming();
-    f.scene->advance();
-    st.PauseTiming();
-    f.scene->measure(f.s);
-    st.ResumeTiming();
+// The three parts of a tick after the command, in the order Remote::step runs them.
+enum class Part { kIk, kSimbodyStep, kFtRead };
+
+void run_part(Fixture& f, Part part) {
+  switch (part) {
+    case Part::kIk:
+      f.next_command();
+      benchmark::DoNotOptimize(f.scene->update_reference(f.cmd));
+      break;
+    case Part::kSimbodyStep:
+      f.scene->advance();
+      break;
+    case Part::kFtRead:
+      f.scene->measure(f.s);
+      benchmark::DoNotOptimize(f.s);
+      break;
   }
 }
 
-void BM_Ik(benchmark::State& st) {
+// Runs whole ticks with the clock paused except around `timed` (one PauseTiming/ResumeTiming
+// pair for each run of untimed parts).
+void time_one_part(benchmark::State& st, Part timed) {
   Fixture f(static_cast<int>(st.range(0)));
   for (auto _ : st) {
-    f.next_command();
-    benchmark::DoNotOptimize(f.scene->update_reference(f.cmd));
-    st.PauseTiming();
-    f.scene->advance();
-    f.scene->measure(f.s);
-    st.ResumeTiming();
+    bool paused = false;
+    for (Part part : {Part::kIk, Part::kSimbodyStep, Part::kFtRead}) {
+      if ((part != timed) != paused) {
+        paused ? st.ResumeTiming() : st.PauseTiming();
+        paused = !paused;
+      }
+      run_part(f, part);
+    }
+    if (paused) st.ResumeTiming();
   }
 }
 
-void BM_FtRead(benchmark::State& st) {
-  Fixture f(static_cast<int>(st.range(0)));
-  for (auto _ : st) {
-    st.PauseTiming();
-    f.next_command();
-    f.scene->update_reference(f.cmd);
-    f.scene->advance();
-    st.ResumeTiming();
-    f.scene->measure(f.s);
-    benchmark::DoNotOptimize(f.s);
-  }
-}
+void BM_SimbodyStep(benchmark::State& st) { time_one_part(st, Part::kSimbodyStep); }
+void BM_Ik(benchmark::State& st) { time_one_part(st, Part::kIk); }
+void BM_FtRead(benchmark::State& st) { time_one_part(st, Part::kFtRead); }
 
 // Cost of one PauseTiming/ResumeTiming pair: subtract it from the split figures above.
 void BM_PauseOverhead(benchmark::State& st) {

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <utility>
 
 namespace teleop::app {
 namespace {
@@ -109,23 +110,17 @@ void expect_error(const std::string& text, const std::string& where) {
 }
 
 TEST(Claims, BadFilesNameTheLineAndKey) {
-  expect_error(kHeader + std::string("claims:\n  - {value: {scenario: D, metric: md_N}, "
-                                     "at_least: 1}\n"),
-               ":5:");
-  expect_error(kHeader + std::string("claims:\n  - {value: {scenario: D, metric: md_N}, "
-                                     "at_least: 1}\n"),
-               "claims[0].value.scenario");
-  expect_error(kHeader + std::string("claims:\n  - {value: {scenario: B, metric: md_N}, "
-                                     "at_lest: 1}\n"),
-               "claims[0].at_lest");
-  expect_error(kHeader + std::string("claims:\n  - {value: {scenario: B, metric: md_N}}\n"),
-               "missing a comparison");
-  expect_error(kHeader + std::string("claims:\n  - {value: {scenario: B, metric: md_N, stat: "
-                                     "mode}, at_least: 1}\n"),
-               "claims[0].value.stat");
-  expect_error(kHeader + std::string("claims:\n  - {value: {scenario: B, stat: fraction}, "
-                                     "at_least: x}\n"),
-               "claims[0].value.outcomes");
+  // A file of kHeader and one claim, and what its error must name.
+  const std::pair<const char*, const char*> bad_claims[] = {
+      {"{value: {scenario: D, metric: md_N}, at_least: 1}", ":5:"},
+      {"{value: {scenario: D, metric: md_N}, at_least: 1}", "claims[0].value.scenario"},
+      {"{value: {scenario: B, metric: md_N}, at_lest: 1}", "claims[0].at_lest"},
+      {"{value: {scenario: B, metric: md_N}}", "missing a comparison"},
+      {"{value: {scenario: B, metric: md_N, stat: mode}, at_least: 1}", "claims[0].value.stat"},
+      {"{value: {scenario: B, stat: fraction}, at_least: x}", "claims[0].value.outcomes"},
+  };
+  for (const auto& [claim, where] : bad_claims)
+    expect_error(kHeader + std::string("claims:\n  - ") + claim + "\n", where);
   expect_error("name: [unclosed\n", ":1:");
   EXPECT_THROW(load_claims("/nonexistent/claims.yaml"), ClaimsError);
 }
