@@ -61,7 +61,8 @@ void BM_Tick(benchmark::State& st) {
       benchmark::Counter(static_cast<double>(st.iterations()) * 1e-3, benchmark::Counter::kIsRate);
 }
 
-// The three parts of a tick after the command, in the order Remote::step runs them.
+// The three timed parts of a tick, in the order Remote::step runs them (kIk takes the next
+// command first).
 enum class Part { kIk, kSimbodyStep, kFtRead };
 
 void run_part(Fixture& f, Part part) {

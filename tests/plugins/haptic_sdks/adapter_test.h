@@ -1,6 +1,7 @@
 #pragma once
 // The fixture the haptic adapter tests (dhd_test.cpp, openhaptics_test.cpp) share: a fake SDK
-// reset around each test, the adapter opened on the manual clock, one servo cycle then a read.
+// reset around each test, the adapter opened on the manual clock, one servo cycle then a read,
+// and the tick-side checks both adapters pass (no allocation, a ramp against the servo thread).
 #include <gtest/gtest.h>
 
 #include <chrono>
